@@ -1,0 +1,6 @@
+# firmware/core: portable, freestanding C++17 (no heap, no exceptions, no RTTI, no OS,
+# no registers). Compiled into the firmware, the Cortex-M0+ portability build and the host.
+file(GLOB RUNBOT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(runbot_core STATIC ${RUNBOT_CORE_SOURCES})
+target_include_directories(runbot_core PUBLIC ${CMAKE_SOURCE_DIR}/firmware)
+runbot_firmware_rules(runbot_core)
