@@ -1,16 +1,15 @@
 # Host tests. Each area keeps its tests in its own folder with its own CMakeLists.txt:
 #   tests/unit/<area>/   fast unit tests               label: unit
-#   tests/sim/           simulator and scenario tests  label: sim
-#   tests/fuzz/          bounded fuzz runs             label: fuzz
-#   tests/e2e/           host tool against firmware in QEMU  label: e2e
+#   tests/sim/<area>/    simulator and scenario tests  label: sim
+#   tests/fuzz/<area>/   bounded fuzz runs             label: fuzz
+#   tests/e2e/<area>/    host tool against firmware in QEMU  label: e2e
 # On-target tests (label: target) live in tests/target and are built by the stm32f405 preset.
 add_library(runbot_check STATIC support/check_main.cpp)
 target_include_directories(runbot_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 include(RunbotSubdirs)
-runbot_add_subdirs_with_cmakelists(${CMAKE_CURRENT_SOURCE_DIR}/unit)
-foreach(area sim fuzz e2e reference)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
+foreach(area unit sim fuzz e2e)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area})
+    runbot_add_subdirs_with_cmakelists(${CMAKE_CURRENT_SOURCE_DIR}/${area})
   endif()
 endforeach()
