@@ -1,0 +1,35 @@
+// Clock tree: HSE 8 MHz -> PLL -> 168 MHz SYSCLK (AHB 168, APB1 42, APB2 84 MHz), with
+// a bounded wait for every ready flag and a fallback to the 16 MHz HSI that is reported.
+#pragma once
+
+#include <cstdint>
+
+namespace bsp {
+
+enum class ClockSource : std::uint8_t {
+  hse_pll,        // the design point: 8 MHz crystal, PLL to 168 MHz
+  hsi,            // fallback: HSE or PLL did not start in time, running on the 16 MHz HSI
+  emulated,       // QEMU: RCC is not modelled, the CPU runs at its virtual 168 MHz
+};
+
+const char* clock_source_name(ClockSource source);
+
+struct ClockTree {
+  ClockSource source = ClockSource::hsi;
+  std::uint32_t sysclk_hz = 16000000u;
+  std::uint32_t hclk_hz = 16000000u;
+  std::uint32_t pclk1_hz = 16000000u;   // APB1 (USART2/3, UART4/5, TIM2-7)
+  std::uint32_t pclk2_hz = 16000000u;   // APB2 (USART1/6, ADC, TIM1/8)
+  // Timer kernel clocks: x2 when the APB prescaler is not 1 (RM0090 7.2).
+  std::uint32_t tim_apb1_hz = 16000000u;
+  std::uint32_t tim_apb2_hz = 16000000u;
+};
+
+// `emulator` skips the waits that can never end under QEMU.
+ClockTree configure_clocks(bool emulator);
+
+// True when RCC reads back all-zero: impossible on the real part (HSION/HSIRDY reset to 1),
+// what QEMU's netduinoplus2 does because it does not model RCC.
+bool rcc_is_unmodelled();
+
+}  // namespace bsp

@@ -1,0 +1,63 @@
+// SysTick-driven control tick. The handler runs at the highest priority the board uses
+// (0), so serial and telemetry interrupts can never delay it.
+#include "bsp/control_tick.hpp"
+
+#include "bsp/cortex_m4.hpp"
+#include "bsp/irq_priorities.hpp"
+
+namespace bsp {
+
+namespace {
+
+struct TickState {
+  TickHandler handler = nullptr;
+  void* context = nullptr;
+  volatile std::uint32_t count = 0;
+  volatile std::uint32_t overruns = 0;
+};
+
+TickState& tick_state() {
+  static TickState state;
+  return state;
+}
+
+constexpr std::uint32_t kCtrlEnable = 1u << 0;
+constexpr std::uint32_t kCtrlTickInt = 1u << 1;
+constexpr std::uint32_t kCtrlClkSource = 1u << 2;  // processor clock
+constexpr std::uint32_t kIcsrPendStSet = 1u << 26;
+
+}  // namespace
+
+bool start_control_tick(const ClockTree& clocks, std::uint32_t rate_hz, TickHandler handler,
+                        void* context) {
+  if (rate_hz == 0u || handler == nullptr) return false;
+  const std::uint32_t reload = clocks.hclk_hz / rate_hz;
+  if (reload < 2u || reload > 0x01000000u) return false;  // 24-bit counter
+  auto& st = tick_state();
+  st.handler = handler;
+  st.context = context;
+  st.count = 0;
+  st.overruns = 0;
+  auto& systick = cm4::systick();
+  systick.CTRL = 0u;
+  systick.LOAD = reload - 1u;
+  systick.VAL = 0u;
+  cm4::set_systick_priority(irq_priority::kControlTick);
+  systick.CTRL = kCtrlEnable | kCtrlTickInt | kCtrlClkSource;
+  return true;
+}
+
+void stop_control_tick() { cm4::systick().CTRL = 0u; }
+
+std::uint32_t control_tick_count() { return tick_state().count; }
+std::uint32_t control_tick_overruns() { return tick_state().overruns; }
+
+}  // namespace bsp
+
+extern "C" void SysTick_Handler() {
+  auto& st = bsp::tick_state();
+  if (st.handler != nullptr) st.handler(st.context);
+  st.count = st.count + 1u;
+  // Still pending: the next tick came due while this one ran.
+  if (bsp::cm4::scb().ICSR & bsp::kIcsrPendStSet) st.overruns = st.overruns + 1u;
+}

@@ -1,0 +1,17 @@
+# The firmware image for the robot board: runbot-firmware.elf (+ .bin, .hex, .map).
+add_executable(runbot-firmware
+  main.cpp
+  banner.cpp)
+target_include_directories(runbot-firmware PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${RUNBOT_VERSION_HEADER_DIR})
+target_link_libraries(runbot-firmware PRIVATE runbot_core runbot_protocol)
+runbot_firmware_rules(runbot-firmware)
+runbot_firmware_image(runbot-firmware)
+
+# Flash a real board through an ST-LINK (writes only loaded sections: the parameter store
+# in sectors 2-3 survives). `cmake --build --preset stm32f405 --target flash`.
+add_custom_target(flash
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/flash.sh openocd $<TARGET_FILE:runbot-firmware>
+  DEPENDS runbot-firmware USES_TERMINAL VERBATIM)
+add_custom_target(flash-stlink
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/flash.sh st-flash $<TARGET_FILE_DIR:runbot-firmware>/runbot-firmware.hex
+  DEPENDS runbot-firmware USES_TERMINAL VERBATIM)
