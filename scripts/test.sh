@@ -21,8 +21,7 @@ step "configure + build: host (core, protocol, host tools, host tests)"
 cmake --preset host >/dev/null
 cmake --build --preset host -j "$jobs"
 
-step "tests: on target, in QEMU (ctest --preset stm32f405)"
-ctest --preset stm32f405 -j "$jobs"
-
-step "tests: host (ctest --preset host)"
+# One CTest run: host tests (unit, sim, fuzz, e2e) and, through target_tests_in_qemu,
+# every on-target test of the stm32f405 build in QEMU.
+step "tests: ctest --preset host (host + on-target in QEMU)"
 ctest --preset host -j "$jobs"

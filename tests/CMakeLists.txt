@@ -13,3 +13,19 @@ foreach(area unit sim fuzz e2e)
     runbot_add_subdirs_with_cmakelists(${CMAKE_CURRENT_SOURCE_DIR}/${area})
   endif()
 endforeach()
+
+# The on-target tests, beside the host tests: the host build's CTest builds the stm32f405
+# preset (fixture) and runs its `target` tests in QEMU, so one `ctest --preset host` runs
+# everything. Without the cross toolchain or QEMU the test reports "skipped" (77).
+set(RUNBOT_FIRMWARE_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/stm32f405 CACHE PATH
+  "Binary folder of the stm32f405 preset (firmware image, on-target tests)")
+set(RUNBOT_FIRMWARE_ELF ${RUNBOT_FIRMWARE_BUILD_DIR}/firmware/app/runbot-firmware.elf CACHE FILEPATH
+  "Firmware image the end-to-end tests boot in QEMU")
+add_test(NAME build_stm32f405
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/build-preset-if-possible.sh stm32f405)
+set_tests_properties(build_stm32f405 PROPERTIES FIXTURES_SETUP firmware_image
+  LABELS "target;e2e" SKIP_RETURN_CODE 77 TIMEOUT 900)
+add_test(NAME target_tests_in_qemu
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/run-target-tests.sh ${RUNBOT_FIRMWARE_BUILD_DIR})
+set_tests_properties(target_tests_in_qemu PROPERTIES FIXTURES_REQUIRED firmware_image
+  LABELS target SKIP_RETURN_CODE 77 TIMEOUT 900)

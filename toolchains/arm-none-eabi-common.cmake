@@ -5,8 +5,10 @@ set(CMAKE_SYSTEM_PROCESSOR arm)
 
 find_program(RUNBOT_ARM_GCC arm-none-eabi-gcc)
 if(NOT RUNBOT_ARM_GCC)
-  # One line that says what to install, instead of CMake's compiler-detection backtrace.
-  message(FATAL_ERROR "arm-none-eabi-gcc not found: install gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib (or run scripts/ensure-deps.sh)")
+  # One plain line that says what to install (NOTICE prints no CMake context), then stop
+  # before compiler detection would bury it in a backtrace.
+  message(NOTICE "error: arm-none-eabi-gcc not found; install it: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib (or run scripts/ensure-deps.sh)")
+  message(FATAL_ERROR "missing cross toolchain (see the line above)")
 endif()
 get_filename_component(RUNBOT_ARM_BIN "${RUNBOT_ARM_GCC}" DIRECTORY)
 

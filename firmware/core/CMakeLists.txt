@@ -4,3 +4,6 @@ file(GLOB RUNBOT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(runbot_core STATIC ${RUNBOT_CORE_SOURCES})
 target_include_directories(runbot_core PUBLIC ${CMAKE_SOURCE_DIR}/firmware)
 runbot_firmware_rules(runbot_core)
+# The tick is the ISR path: optimise it for speed even in MinSizeRel builds (bench-tick
+# budget), the rest of the core (main-loop code) stays small.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/controller.cpp PROPERTIES COMPILE_OPTIONS "-O3")

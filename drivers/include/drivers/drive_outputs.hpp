@@ -1,0 +1,48 @@
+// From the core's tick output to the H-bridges, and the drivers' settings from the one
+// parameter table (no second list): joint voltage limits, piezo contact thresholds,
+// boom speed scaling. make_driver_config runs in the main loop (floats); bridge_commands
+// runs in the control tick (integers).
+#pragma once
+
+#include <cstdint>
+
+#include "core/controller.hpp"
+#include "core/parameters.hpp"
+#include "drivers/boom_speed.hpp"
+#include "drivers/duty.hpp"
+#include "drivers/hbridge.hpp"
+#include "drivers/piezo_contact.hpp"
+
+namespace runbot::drivers {
+
+struct DriverConfig {
+  std::int32_t voltage_limit_mv[core::kJointCount];
+  PiezoContactConfig contact[core::kFootCount];
+  BoomSpeedConfig boom;
+};
+
+DriverConfig make_driver_config(const core::ParamSet& params);
+
+// True when every bridge must be off this tick: disarmed, or a fault that zeroes outputs
+// (the core already commands 0 mV then; off = coast + standby, not a 0 V brake).
+inline bool outputs_must_be_off(const core::TickOutput& out) {
+  return !out.armed || (out.fault_bits & core::kFaultsThatZeroOutputs) != 0;
+}
+
+// Supply millivolts from the core's calibrated supply (Q16.16 volts).
+inline std::int32_t supply_mv_from_q16(core::q16_t supply_v) {
+  return static_cast<std::int32_t>((static_cast<std::int64_t>(supply_v) * 1000 + 32768) >> 16);
+}
+
+// duty = V / V_supply per joint (duty.hpp), or coast on everything when outputs must be off.
+inline void bridge_commands(const core::TickOutput& out, const DriverConfig& cfg,
+                            BridgeCommand (&commands)[core::kJointCount]) {
+  const bool off = outputs_must_be_off(out);
+  const std::int32_t supply_mv = supply_mv_from_q16(out.supply_v);
+  for (int j = 0; j < core::kJointCount; ++j) {
+    commands[j] = off ? BridgeCommand{}
+                      : drive_command(out.joint_voltage_mv[j], supply_mv, cfg.voltage_limit_mv[j]);
+  }
+}
+
+}  // namespace runbot::drivers

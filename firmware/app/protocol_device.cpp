@@ -1,0 +1,91 @@
+#include "protocol_device.hpp"
+
+namespace runbot::app {
+
+using protocol::Status;
+
+bool ProtocolDevice::armed() const { return p_.controller != nullptr && p_.controller->armed(); }
+
+Status ProtocolDevice::set_armed(bool on) {
+  if (p_.controller == nullptr) return Status::not_available;
+  p_.controller->set_armed(on);
+  return Status::ok;
+}
+
+void ProtocolDevice::params_changed() {
+  if (p_.apply_params != nullptr) p_.apply_params(params_, p_.apply_ctx);
+}
+
+Status ProtocolDevice::save_params(const core::ParamSet& params) {
+  if (p_.store.save == nullptr) return Status::not_available;
+  return p_.store.save(params, p_.store.ctx) ? Status::ok : Status::storage_error;
+}
+
+Status ProtocolDevice::load_params(core::ParamSet& params) {
+  if (p_.store.load == nullptr) return Status::not_available;
+  return p_.store.load(params, p_.store.ctx) ? Status::ok : Status::storage_error;
+}
+
+Status ProtocolDevice::telemetry_configure(const protocol::TelemetryConfig& config,
+                                           protocol::TelemetryConfigReply& reply) {
+  if (p_.telemetry == nullptr || p_.service == nullptr) return Status::not_available;
+  p_.service->set_groups(config.groups);
+  p_.telemetry->set_decimation(config.decimation);
+  reply.config.groups = p_.service->groups();
+  reply.config.decimation = p_.telemetry->decimation();
+  const auto frame = protocol::telemetry_frame_bytes(reply.config.groups, core::kNeuronSlotCount);
+  reply.record_bytes = static_cast<std::uint16_t>(frame);
+  reply.bytes_per_s = static_cast<std::uint32_t>(frame) * p_.tick_hz / reply.config.decimation;
+  return Status::ok;
+}
+
+Status ProtocolDevice::telemetry_enable(bool on) {
+  if (p_.telemetry == nullptr) return Status::not_available;
+  p_.telemetry->set_enabled(on);
+  return Status::ok;
+}
+
+void ProtocolDevice::fault_report(protocol::FaultReport& f) {
+  using protocol::Counter;
+  auto put = [&f](Counter c, std::uint32_t v) { f.counters[static_cast<int>(c)] = v; };
+  f.counter_count = static_cast<std::uint8_t>(protocol::kCounterCount);
+  if (p_.telemetry != nullptr) {
+    f.fault_bits = p_.telemetry->latched_faults();
+    put(Counter::tick_overruns, p_.telemetry->tick_overruns() - overruns_base_);
+  }
+  if (p_.service != nullptr) {
+    const protocol::DecoderStats& d = p_.service->decoder_stats();
+    put(Counter::rx_frames_ok, d.frames_ok);
+    put(Counter::rx_crc_errors, d.crc_errors);
+    put(Counter::rx_malformed, d.malformed);
+    put(Counter::rx_oversized, d.oversized);
+    put(Counter::rx_bytes_dropped, d.bytes_dropped);
+    put(Counter::telemetry_frames_sent, p_.service->telemetry_frames_sent());
+  }
+  if (p_.uart != nullptr) {
+    const drivers::UartCounters u = p_.uart->counters();
+    put(Counter::uart_rx_overrun, u.rx_overrun - uart_base_.rx_overrun);
+    put(Counter::uart_rx_ring_dropped, u.rx_ring_dropped - uart_base_.rx_ring_dropped);
+    put(Counter::uart_rx_framing, u.rx_framing - uart_base_.rx_framing);
+    put(Counter::uart_tx_refused, u.tx_refused - uart_base_.tx_refused);
+  }
+  if (p_.ring != nullptr) put(Counter::telemetry_ring_dropped, p_.ring->dropped() - ring_dropped_base_);
+}
+
+void ProtocolDevice::clear_faults() {
+  if (p_.telemetry != nullptr) {
+    p_.telemetry->clear_latched_faults();
+    overruns_base_ = p_.telemetry->tick_overruns();
+  }
+  if (p_.service != nullptr) p_.service->clear_stats();
+  if (p_.uart != nullptr) uart_base_ = p_.uart->counters();
+  if (p_.ring != nullptr) ring_dropped_base_ = p_.ring->dropped();
+}
+
+Status ProtocolDevice::request_reboot() {
+  if (armed()) return Status::armed;  // never reset a walking robot by accident
+  reboot_requested_ = true;
+  return Status::ok;
+}
+
+}  // namespace runbot::app

@@ -1,0 +1,70 @@
+#include "serial_link.hpp"
+
+#include <new>
+
+#include "param_store_link.hpp"
+#include "protocol/dispatcher.hpp"
+#include "protocol_device.hpp"
+#include "serial_service.hpp"
+#include "telemetry.hpp"
+
+
+namespace runbot::app {
+
+namespace {
+
+// Static storage, constructed in place by serial_link_init (no heap; the objects hold
+// references, so they cannot be plain globals built before main()).
+alignas(TelemetryRing) unsigned char g_ring_mem[sizeof(TelemetryRing)];
+alignas(TelemetryProducer) unsigned char g_producer_mem[sizeof(TelemetryProducer)];
+alignas(ProtocolDevice) unsigned char g_device_mem[sizeof(ProtocolDevice)];
+alignas(protocol::Dispatcher) unsigned char g_dispatcher_mem[sizeof(protocol::Dispatcher)];
+alignas(SerialService) unsigned char g_service_mem[sizeof(SerialService)];
+
+TelemetryProducer* g_producer = nullptr;  // read by the ISR: set once, before the tick runs
+ProtocolDevice* g_device = nullptr;
+SerialService* g_service = nullptr;
+ParamStoreLink g_store_link;
+void (*g_reboot)() = nullptr;
+
+}  // namespace
+
+void serial_link_init(const SerialLinkParts& parts) {
+  if (parts.uart == nullptr || parts.params == nullptr) return;
+  auto* ring = new (g_ring_mem) TelemetryRing();
+  auto* producer = new (g_producer_mem) TelemetryProducer(*ring);
+  ProtocolDevice::Parts p;
+  p.controller = parts.controller;
+  p.apply_params = parts.apply_params;
+  p.apply_ctx = parts.apply_ctx;
+  p.telemetry = producer;
+  p.ring = ring;
+  p.uart = parts.uart;
+  p.board = parts.board;
+  p.tick_hz = parts.tick_hz;
+  if (parts.store != nullptr) {
+    g_store_link.store = parts.store;
+    g_store_link.armed = parts.controller;
+    p.store = g_store_link.hooks();
+  }
+  auto* device = new (g_device_mem) ProtocolDevice(*parts.params, p);
+  auto* dispatcher = new (g_dispatcher_mem) protocol::Dispatcher(*parts.params, *device);
+  g_service = new (g_service_mem) SerialService(*parts.uart, *dispatcher, *ring);
+  device->attach_service(g_service);
+  g_device = device;
+  g_reboot = parts.reboot;
+  g_producer = producer;
+}
+
+void serial_link_on_tick(const core::TickOutput& out, std::uint32_t tick_overruns) {
+  if (g_producer != nullptr) g_producer->on_tick(out, tick_overruns);
+}
+
+void serial_link_poll() {
+  if (g_service == nullptr) return;
+  g_service->poll();
+  // The reply ("ok, rebooting") leaves the UART first, then SYSRESETREQ.
+  if (g_reboot != nullptr && g_device->reboot_requested() && g_service->tx_idle()) g_reboot();
+}
+
+}  // namespace runbot::app

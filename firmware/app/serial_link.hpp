@@ -1,0 +1,36 @@
+// The whole serial protocol of the firmware behind three calls, so main() wires it with
+// three lines: serial_link_init (once, after the drivers), serial_link_on_tick (in the
+// control tick ISR, after the controller's tick), serial_link_poll (every main-loop pass).
+// Everything lives in static storage inside serial_link.cpp.
+#pragma once
+
+#include <cstdint>
+
+#include "core/controller.hpp"
+#include "core/parameters.hpp"
+#include "drivers/param_store.hpp"
+#include "drivers/uart.hpp"
+
+namespace runbot::app {
+
+struct SerialLinkParts {
+  drivers::Uart* uart = nullptr;             // USART1 (drivers::board::init().uart)
+  core::ParamSet* params = nullptr;          // the firmware's one ParamSet
+  core::Controller* controller = nullptr;    // arm / disarm; nullptr: not available
+  // Recompiles the controller config after a parameter change (main() masks the tick
+  // around Controller::configure). nullptr: values change, the ISR keeps its config.
+  void (*apply_params)(const core::ParamSet& params, void* ctx) = nullptr;
+  void* apply_ctx = nullptr;
+  drivers::ParamStore* store = nullptr;      // save / load; nullptr: not available
+  void (*reboot)() = nullptr;                // bsp::system_reset; nullptr: not available
+  const char* board = "stm32f405";
+  std::uint16_t tick_hz = 1000;
+};
+
+void serial_link_init(const SerialLinkParts& parts);
+// Control tick (ISR): bounded, never waits. tick_overruns: bsp::control_tick_overruns().
+void serial_link_on_tick(const core::TickOutput& out, std::uint32_t tick_overruns);
+// Main loop: requests, replies, telemetry, and a requested reboot once the reply is out.
+void serial_link_poll();
+
+}  // namespace runbot::app

@@ -1,0 +1,45 @@
+// What the dispatcher needs from the rest of the firmware, as a small interface: the app
+// implements it over the controller, the parameter store and the telemetry ring; tests
+// implement it with plain fields. Every hook has an honest default ("not available in
+// this build"), so a build without a part still answers with a reason.
+#pragma once
+
+#include <cstdint>
+
+#include "protocol/messages.hpp"
+
+namespace runbot::core {
+class ParamSet;
+}
+
+namespace runbot::protocol {
+
+class Device {
+ public:
+  virtual bool armed() const { return false; }
+  // Core's Controller::set_armed; may refuse (Status::refused) e.g. with a latched fault.
+  virtual Status set_armed(bool /*on*/) { return Status::not_available; }
+  // Called after any parameter changed (set, load, defaults): recompile the ISR config.
+  virtual void params_changed() {}
+  virtual Status save_params(const core::ParamSet& /*params*/) { return Status::not_available; }
+  virtual Status load_params(core::ParamSet& /*params*/) { return Status::not_available; }
+  // Fills reply.record_bytes / bytes_per_s; returns bad_request for a zero decimation.
+  virtual Status telemetry_configure(const TelemetryConfig& /*config*/,
+                                     TelemetryConfigReply& /*reply*/) {
+    return Status::not_available;
+  }
+  virtual Status telemetry_enable(bool /*on*/) { return Status::not_available; }
+  // Learning (thesis 3.5) is a later issue: the default is the honest answer.
+  virtual Status learn(LearnOp /*op*/) { return Status::not_available; }
+  virtual void fault_report(FaultReport& /*report*/) {}
+  virtual void clear_faults() {}
+  // Reset after the reply has left the UART (the app decides when that is).
+  virtual Status request_reboot() { return Status::not_available; }
+  virtual const char* board_name() const { return "unknown"; }
+  virtual std::uint16_t tick_hz() const { return 1000; }
+
+ protected:
+  ~Device() = default;  // not deletable through the interface (no heap, no operator delete)
+};
+
+}  // namespace runbot::protocol

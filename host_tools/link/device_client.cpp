@@ -1,0 +1,172 @@
+#include "link/device_client.hpp"
+
+namespace runbot::link {
+
+using namespace runbot::protocol;
+
+namespace {
+
+std::vector<std::uint8_t> build(void (*fill)(WireWriter&, const void*), const void* arg) {
+  std::vector<std::uint8_t> buf(kMaxPayload);
+  WireWriter w(buf.data(), buf.size());
+  fill(w, arg);
+  buf.resize(w.ok() ? w.size() : 0);
+  return buf;
+}
+
+}  // namespace
+
+Result DeviceClient::call(MsgType type, const std::vector<std::uint8_t>& payload, Reply& reply,
+                          int retries) {
+  return c_.request(type, payload, reply, timeout_s_, retries);
+}
+
+Result DeviceClient::hello(HelloReply& out, Status& status) {
+  Reply rep;
+  const Result r = call(MsgType::hello, {}, rep, retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (status != Status::ok) return Result::ok;
+  WireReader rd(rep.body.data(), rep.body.size());
+  return decode(rd, out) ? Result::ok : Result::bad_reply;
+}
+
+Result DeviceClient::param_info(std::uint16_t index, ParamInfoReply& out, Status& status) {
+  const auto payload = build(
+      [](WireWriter& w, const void* a) { encode_param_info_by_index(w, *static_cast<const std::uint16_t*>(a)); },
+      &index);
+  Reply rep;
+  const Result r = call(MsgType::param_info, payload, rep, retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (status != Status::ok) return Result::ok;
+  WireReader rd(rep.body.data(), rep.body.size());
+  return decode(rd, out) ? Result::ok : Result::bad_reply;
+}
+
+Result DeviceClient::param_info(const std::string& name, ParamInfoReply& out, Status& status) {
+  if (name.size() > 255) {
+    status = Status::unknown_param;
+    return Result::ok;
+  }
+  const auto payload = build(
+      [](WireWriter& w, const void* a) { encode_param_info_by_name(w, static_cast<const std::string*>(a)->c_str()); },
+      &name);
+  Reply rep;
+  const Result r = call(MsgType::param_info, payload, rep, retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (status != Status::ok) return Result::ok;
+  WireReader rd(rep.body.data(), rep.body.size());
+  return decode(rd, out) ? Result::ok : Result::bad_reply;
+}
+
+Result DeviceClient::dictionary(std::vector<ParamInfoReply>& out, Status& status) {
+  out.clear();
+  ParamInfoReply first;
+  Result r = param_info(std::uint16_t{0}, first, status);
+  if (r != Result::ok || status != Status::ok) return r;
+  out.push_back(first);
+  for (std::uint16_t i = 1; i < first.count; ++i) {
+    ParamInfoReply e;
+    r = param_info(i, e, status);
+    if (r != Result::ok || status != Status::ok) return r;
+    out.push_back(e);
+  }
+  return Result::ok;
+}
+
+Result DeviceClient::get(const std::vector<std::uint16_t>& ids, std::vector<ParamValue>& out,
+                         Status& status) {
+  out.clear();
+  status = Status::ok;
+  for (std::size_t at = 0; at < ids.size(); at += kMaxGetItems) {
+    const std::size_t n = std::min(kMaxGetItems, ids.size() - at);
+    std::vector<std::uint8_t> payload(kMaxPayload);
+    WireWriter w(payload.data(), payload.size());
+    encode_get(w, ids.data() + at, n);
+    payload.resize(w.size());
+    Reply rep;
+    const Result r = call(MsgType::get_params, payload, rep, retries_);
+    if (r != Result::ok) return r;
+    if (rep.status != Status::ok && status == Status::ok) status = rep.status;
+    ParamValue v[kMaxGetItems];
+    std::size_t got = 0;
+    WireReader rd(rep.body.data(), rep.body.size());
+    if (rep.body.empty()) return Result::ok;  // an error without a list (bad_request)
+    if (!decode_values(rd, v, kMaxGetItems, got)) return Result::bad_reply;
+    out.insert(out.end(), v, v + got);
+  }
+  return Result::ok;
+}
+
+Result DeviceClient::set(const std::vector<SetItem>& items, std::vector<ParamValue>& out,
+                         Status& status) {
+  out.clear();
+  if (items.empty() || items.size() > kMaxSetItems) {
+    status = Status::bad_request;
+    return Result::ok;
+  }
+  std::vector<std::uint8_t> payload(kMaxPayload);
+  WireWriter w(payload.data(), payload.size());
+  encode_set(w, items.data(), items.size());
+  payload.resize(w.size());
+  Reply rep;
+  // Setting absolute values is idempotent, so a retry after a lost reply is safe.
+  const Result r = call(MsgType::set_params, payload, rep, retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (rep.body.empty()) return Result::ok;
+  ParamValue v[kMaxSetItems];
+  std::size_t got = 0;
+  WireReader rd(rep.body.data(), rep.body.size());
+  if (!decode_values(rd, v, kMaxSetItems, got)) return Result::bad_reply;
+  out.assign(v, v + got);
+  return Result::ok;
+}
+
+Result DeviceClient::simple(MsgType type, Status& status) {
+  Reply rep;
+  // A reboot is never repeated: the second one could reset the board again mid-boot.
+  const Result r = call(type, {}, rep, type == MsgType::reboot ? 0 : retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  return Result::ok;
+}
+
+Result DeviceClient::telemetry_config(const TelemetryConfig& config, TelemetryConfigReply& out,
+                                      Status& status) {
+  std::vector<std::uint8_t> payload(8);
+  WireWriter w(payload.data(), payload.size());
+  encode_telemetry_config(w, config);
+  payload.resize(w.size());
+  Reply rep;
+  const Result r = call(MsgType::telemetry_config, payload, rep, retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (status != Status::ok) return Result::ok;
+  WireReader rd(rep.body.data(), rep.body.size());
+  return decode(rd, out) ? Result::ok : Result::bad_reply;
+}
+
+Result DeviceClient::faults(FaultsOp op, FaultReport& out, Status& status) {
+  const std::vector<std::uint8_t> payload = {static_cast<std::uint8_t>(op)};
+  Reply rep;
+  const Result r = call(MsgType::faults, payload, rep, op == FaultsOp::read ? retries_ : 0);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (status != Status::ok) return Result::ok;
+  WireReader rd(rep.body.data(), rep.body.size());
+  return decode(rd, out) ? Result::ok : Result::bad_reply;
+}
+
+Result DeviceClient::learn(LearnOp op, Status& status) {
+  const std::vector<std::uint8_t> payload = {static_cast<std::uint8_t>(op)};
+  Reply rep;
+  const Result r = call(MsgType::learn, payload, rep, retries_);
+  if (r != Result::ok) return r;
+  status = rep.status;
+  return Result::ok;
+}
+
+}  // namespace runbot::link

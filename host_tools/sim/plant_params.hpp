@@ -1,0 +1,90 @@
+// Every physical constant of the simulated robot: masses, lengths, inertias, the foot arcs,
+// the geared DC motors (eqs. 4.6-4.8), the knee stops, the ground and the board's sensors.
+// plant_defaults(Robot) gives the two robots of the thesis; docs/simulator-model.md says
+// where each number comes from and why.
+#pragma once
+
+namespace runbot::sim {
+
+enum class Robot { runbot, early };  // ch. 3 robot (defaults) / ch. 2 robot (App. A)
+
+// One geared DC motor, electrical dynamics neglected (di/dt = 0, eq. 2.13 / 4.8):
+//   joint torque = torque_per_volt * V - (torque_per_volt * back_emf + kf) * w    (eq. 4.11)
+struct MotorParams {
+  double torque_per_volt_nm_per_v = 0.0;        // n k2 / Ra
+  double back_emf_v_s_per_rad = 0.0;            // n k3
+  double viscous_friction_nm_s_per_rad = 0.0;   // kf
+  double rotor_inertia_kgm2 = 0.0;              // I_i of eq. 4.9, reflected to the joint
+};
+
+struct PlantParams {
+  double gravity_mps2 = 9.81;
+
+  // trunk (includes the hip motors and the board); its COM relative to the hip axis
+  double trunk_mass_kg = 0.13;
+  double trunk_com_forward_m = 0.03;  // L5 (App. B sweeps 0.005-0.07)
+  double trunk_com_up_m = 0.01;
+  double trunk_inertia_kgm2 = 1.8e-4;  // about its own COM
+
+  // thigh (hip to knee), per leg
+  double thigh_length_m = 0.11;       // l1
+  double thigh_mass_kg = 0.015;
+  double thigh_com_below_hip_m = 0.055;
+  double thigh_inertia_kgm2 = 1.5e-5;  // about its COM
+
+  // shank including the foot (knee to the sole point), per leg
+  double shank_length_m = 0.12;       // l2
+  double shank_mass_kg = 0.015;
+  double shank_com_below_knee_m = 0.07;
+  double shank_inertia_kgm2 = 1.8e-5;  // about its COM
+
+  // rigid curved foot: an arc of radius foot_radius_m whose centre lies on the shank axis
+  // (shank_length_m - foot_radius_m) below the knee, so the arc passes through the sole
+  // point; it runs foot_heel_arc_m behind and foot_toe_arc_m ahead of the sole point.
+  double foot_radius_m = 0.115;
+  double foot_heel_arc_m = 0.017;
+  double foot_toe_arc_m = 0.028;
+
+  MotorParams hip_motor;
+  MotorParams knee_motor;
+  // the motor supply: commanded voltages are clipped to +-supply_v (an H-bridge cannot
+  // apply more than it has)
+  double supply_v = 12.0;
+
+  // knee hard stop (no hyperextension): a stiff one-sided spring-damper beyond stop angle
+  double knee_stop_deg = 180.0;
+  double knee_stop_stiffness_nm_per_rad = 10.0;
+  double knee_stop_damping_nm_s_per_rad = 0.06;
+
+  // ground contact on the foot arcs: normal spring-damper (force never pulls), tangential
+  // spring-damper anchor with a Coulomb limit
+  bool contact_enabled = true;
+  double ground_stiffness_n_per_m = 2.0e4;
+  double ground_damping_n_s_per_m = 100.0;  // inelastic heel strike (sec. 2.5.1)
+  double ground_tangential_stiffness_n_per_m = 2.0e4;
+  double ground_tangential_damping_n_s_per_m = 30.0;
+  double friction_coefficient = 0.7;
+
+  // test rig: hip position and trunk pitch held fixed (robot hung on a stand)
+  bool fixed_base = false;
+
+  // sensors as the board sees them
+  double adc_reference_v = 3.3;             // 12-bit ADC full scale
+  double pot_noise_counts = 1.0;            // gaussian sigma of the potentiometer reading
+  double pot_offset_counts = 3.0;           // calibration error (same sign on every joint)
+  double piezo_v_per_n = 2.5;               // piezo conditioning gain
+  double piezo_max_v = 5.0;                 // saturation of the conditioning amplifier
+  double piezo_noise_v = 0.02;
+  double boom_radius_m = 1.0;               // boom length: hip speed = boom rate * radius
+  double encoder_counts_per_rev = 4096.0;   // quadrature counts per boom revolution
+};
+
+// Robot::runbot: ch. 3 / App. B with the planning prototype's mass distribution.
+// Robot::early: App. A (l1..l5, trunk 0.12 kg, shank 0.03 kg); see plant_params.cpp for the
+// foot radius choice.
+PlantParams plant_defaults(Robot robot);
+
+// Leg length hip to sole with a straight knee (for speeds in leg lengths/s, eq. 3.7).
+inline double leg_length_m(const PlantParams& p) { return p.thigh_length_m + p.shank_length_m; }
+
+}  // namespace runbot::sim

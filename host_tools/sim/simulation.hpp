@@ -1,0 +1,206 @@
+// Software in the loop: the firmware's own controller tick (firmware/core, compiled natively)
+// or the float reference drives the simulated RunBot. One control tick = zero-order hold of
+// the voltages over several plant steps, then the sensor model makes the next SensorSample.
+//
+//   SimResult r = run_simulation(default_config(Robot::runbot));
+//
+// Stepwise use (Poincare maps, learning, hardware in the loop):
+//   Simulation sim(cfg);  while (sim.step_tick()) { ... sim.state() ... }
+// No global state: any number of Simulation objects may run in parallel threads.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/board_io.hpp"
+#include "core/parameters.hpp"
+#include "sim/integrator.hpp"
+#include "sim/plant_params.hpp"
+#include "sim/plant_state.hpp"
+#include "sim/terrain.hpp"
+#include "sim/trace.hpp"
+
+namespace runbot::sim {
+
+enum class ControllerKind { fixed_point, float_reference };
+
+struct Push {  // a horizontal force on the trunk COM
+  double t_s = 0.0;
+  double duration_s = 0.1;
+  double force_x_n = 0.0;
+};
+
+struct ParamChange {  // a parameter set on the fly at t_s (fig. 3.7 speed change)
+  double t_s = 0.0;
+  core::ParamId id{};
+  float value = 0.0f;
+};
+
+struct SimConfig {
+  Robot robot = Robot::runbot;
+  PlantParams plant = plant_defaults(Robot::runbot);
+  core::ParamSet params;            // controller parameters (default_config() sets walking ones)
+  std::vector<ParamChange> schedule;
+  Terrain terrain;
+  std::vector<Push> pushes;
+  double duration_s = 10.0;
+  double control_dt_s = 0.001;      // controller tick period (1 kHz)
+  double plant_dt_s = 0.00025;      // plant step: 4 per control tick (docs: convergence)
+  Integrator integrator = Integrator::semi_implicit_euler;
+  int record_every_ticks = 1;       // 0: record nothing (sweeps)
+  ControllerKind controller = ControllerKind::fixed_point;
+  std::uint64_t noise_seed = 1;     // sensor noise; same seed = same run
+  bool sensor_noise = true;
+  bool stop_on_fall = true;
+  double initial_speed_mps = 0.45;  // forward hip speed of the initial state (see initial_state)
+};
+
+struct SimResult {
+  Trace trace;
+  bool fell = false;
+  double fall_time_s = -1.0;
+  std::string fall_reason;
+  double sim_seconds = 0.0;
+  double wall_seconds = 0.0;
+  // quick numbers for sweeps (the gait library computes the full metrics from the trace)
+  double mean_speed_mps = 0.0;      // hip x travelled / time, after the first 2 s
+  int heel_strikes = 0;
+  int refused_param_changes = 0;    // schedule entries the controller refused (range, not live)
+};
+
+// What a controller must do for the loop; the core's Controller and the float reference are
+// wrapped in it, and hardware in the loop can supply its own (e.g. the firmware in QEMU).
+struct ControllerOutput {
+  std::array<double, 4> voltage_v{};    // per joint, core::Joint order
+  std::array<double, 4> u_extensor{};   // motor-neuron outputs for the trace (0 if unknown)
+  std::array<double, 4> u_flexor{};
+};
+
+class ControllerPort {
+ public:
+  virtual ~ControllerPort() = default;
+  virtual void reset() = 0;
+  virtual void tick(const core::SensorSample& sample, ControllerOutput& out) = 0;
+  // false if the controller refused the value (out of range)
+  virtual bool set_param(core::ParamId id, float value) = 0;
+  // A copy with the same internal state (neurons, filters), for Simulation::snapshot();
+  // nullptr when the controller cannot be copied (e.g. real firmware over a serial link).
+  virtual std::unique_ptr<ControllerPort> clone() const { return nullptr; }
+};
+
+struct SimSnapshot;  // everything needed to continue a run exactly (see Simulation::snapshot)
+
+std::unique_ptr<ControllerPort> make_controller(ControllerKind kind, const core::ParamSet& params);
+std::unique_ptr<ControllerPort> make_core_controller(const core::ParamSet& params);
+std::unique_ptr<ControllerPort> make_reference_controller(const core::ParamSet& params);
+
+// Plant and controller defaults that walk for that robot (network kind 0 for runbot, 1 early).
+SimConfig default_config(Robot robot);
+
+// The two tuning parameters of the thesis (Theta_ES,h and G_M,h, figs. 2.13 / 3.6) set on
+// whichever network params selects: RunBot's hip.theta_es_deg / hip.gain, or the early
+// network's early.hip.theta_es_deg / early.hip.g_em = g_fm (and its knees at 0.9 G as in
+// table 2.6). False if a value was refused (out of range).
+bool set_theta_es_hip(core::ParamSet& params, float theta_es_deg);
+bool set_gain_hip(core::ParamSet& params, float gain);
+
+// A consistent starting state: one foot on the ground under the hip, the other leg behind,
+// moving forward at speed_mps (a point inside the basin of the default gait).
+PlantState initial_state(const PlantParams& plant, const Terrain& terrain, double speed_mps);
+
+class Plant;  // sim/plant.hpp
+
+class Simulation {
+ public:
+  explicit Simulation(const SimConfig& config);
+  Simulation(const SimConfig& config, std::unique_ptr<ControllerPort> controller);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // One control tick (sensor sample -> controller -> voltages held over the plant steps).
+  // Returns false when the run is over (duration reached, or a fall with stop_on_fall).
+  bool step_tick();
+  void run();  // step_tick() until it returns false
+
+  const PlantState& state() const;
+  // Starts from another plant state (Poincare maps): the controller keeps its neuron state,
+  // the fall status is cleared, the trace is kept.
+  void set_state(const PlantState& state);
+  // The whole run's state: plant, controller neurons, held voltages, noise stream, event
+  // detectors. restore() continues exactly as the run did after snapshot() (the trace is
+  // not part of it). snapshot() returns nullptr if the controller cannot be cloned.
+  std::unique_ptr<SimSnapshot> snapshot() const;
+  void restore(const SimSnapshot& snap);
+  bool set_param(core::ParamId id, float value);  // on the fly, as the main loop would
+
+  const SimConfig& config() const { return config_; }
+  const Trace& trace() const { return trace_; }
+  Trace take_trace();
+  const TickRecord& last_record() const { return last_; }
+  double time_s() const;
+  bool fell() const { return fell_; }
+  double fall_time_s() const { return fall_time_s_; }
+  const std::string& fall_reason() const { return fall_reason_; }
+  int heel_strikes() const { return heel_strikes_; }
+  // Events found during the last step_tick() (also appended to trace().events).
+  const std::vector<Event>& last_events() const { return last_events_; }
+
+  SimResult result() const;  // copies the trace
+  SimResult take_result();   // moves the trace out (the simulation keeps an empty one)
+  int refused_param_changes() const { return refused_changes_; }
+
+ private:
+  void record_tick(const ControllerOutput& out);
+  SimResult summary() const;  // everything but the trace
+  void detect_events();
+  void check_fall();
+
+  SimConfig config_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<ControllerPort> controller_;
+  Trace trace_;
+  TickRecord last_;
+  std::vector<Event> last_events_;
+  ControllerOutput held_{};
+  std::uint64_t rng_state_ = 1;
+  long tick_count_ = 0;
+  std::size_t next_change_ = 0;
+  bool fell_ = false;
+  double fall_time_s_ = -1.0;
+  std::string fall_reason_;
+  int heel_strikes_ = 0;
+  int refused_changes_ = 0;
+  std::array<bool, 2> was_touching_{};
+  std::array<double, 2> last_touch_s_{{-1.0, -1.0}};
+  std::array<bool, 2> knee_at_stop_{};
+  double x_at_2s_m_ = 0.0;
+  bool have_x_at_2s_ = false;
+  double start_wall_s_ = 0.0;
+};
+
+struct SimSnapshot {
+  PlantState plant;
+  std::unique_ptr<ControllerPort> controller;
+  ControllerOutput held{};
+  std::uint64_t rng_state = 1;
+  long tick_count = 0;
+  std::size_t next_change = 0;
+  bool fell = false;
+  double fall_time_s = -1.0;
+  std::string fall_reason;
+  int heel_strikes = 0;
+  int refused_param_changes = 0;
+  std::array<bool, 2> was_touching{};
+  std::array<double, 2> last_touch_s{};
+  std::array<bool, 2> knee_at_stop{};
+  double x_at_2s_m = 0.0;
+  bool have_x_at_2s = false;
+};
+
+SimResult run_simulation(const SimConfig& config);
+
+}  // namespace runbot::sim
