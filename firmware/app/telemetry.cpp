@@ -26,6 +26,20 @@ bool TelemetryRing::push(const protocol::TelemetryRecord& r) {
   return true;
 }
 
+protocol::TelemetryRecord* TelemetryRing::claim() {
+  const std::uint32_t head = head_.load(std::memory_order_relaxed);
+  const std::uint32_t tail = tail_.load(std::memory_order_acquire);
+  if (head - tail >= kCapacity) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+    return nullptr;
+  }
+  return &slots_[head & (kCapacity - 1)];
+}
+
+void TelemetryRing::commit() {
+  head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+}
+
 bool TelemetryRing::pop(protocol::TelemetryRecord& r) {
   const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
   const std::uint32_t head = head_.load(std::memory_order_acquire);
@@ -61,8 +75,9 @@ void fill_record(const core::TickOutput& out, std::uint32_t tick_overruns,
   r.neuron_count = static_cast<std::uint8_t>(core::kNeuronSlotCount);
   for (int i = 0; i < core::kNeuronSlotCount; ++i) {
     // Outputs are 0..1 in Q16.16; 8 bits (1/255 steps) are plenty to see a reflex fire.
-    const std::int64_t v = (static_cast<std::int64_t>(out.neuron[i]) * 255 + core::kQ16One / 2) / core::kQ16One;
-    r.neuron_u8[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+    // Clamped to [0, 1] first, so the product fits 32 bits (65536 * 255 < 2^24).
+    const core::q16_t q = out.neuron[i] < 0 ? 0 : (out.neuron[i] > core::kQ16One ? core::kQ16One : out.neuron[i]);
+    r.neuron_u8[i] = static_cast<std::uint8_t>((q * 255 + core::kQ16One / 2) >> core::kQ16FracBits);
   }
   r.supply_mv = saturate_u16(q16_scaled(out.supply_v, 1000));
   r.boom_speed_mmps = saturate_i16(q16_scaled(out.boom_speed_mps, 1000));
@@ -83,10 +98,14 @@ void TelemetryProducer::on_tick(const core::TickOutput& out, std::uint32_t tick_
   }
   const std::uint16_t n = decimation_.load(std::memory_order_relaxed);
   countdown_ = static_cast<std::uint16_t>(n > 0 ? n - 1 : 0);
-  protocol::TelemetryRecord r;
-  fill_record(out, tick_overruns, r);
-  r.seq = next_seq_++;
-  ring_.push(r);  // full: dropped and counted; the seq number still advanced (a visible gap)
+  // Filled in place in the ring slot: no zeroing and no copy of the 90-byte record in the
+  // tick (fill_record writes every field the encoder reads).
+  const std::uint32_t seq = next_seq_++;  // advances even when dropped: a visible gap
+  protocol::TelemetryRecord* r = ring_.claim();
+  if (r == nullptr) return;
+  fill_record(out, tick_overruns, *r);
+  r->seq = seq;
+  ring_.commit();
 }
 
 void TelemetryProducer::set_enabled(bool on) {

@@ -20,6 +20,10 @@ class TelemetryRing {
   static constexpr std::uint32_t kCapacity = 64;
 
   bool push(const protocol::TelemetryRecord& r);   // producer (ISR)
+  // Producer, without a copy: the free slot to fill in place (nullptr when full: the
+  // record is counted as dropped), then commit() publishes it.
+  protocol::TelemetryRecord* claim();
+  void commit();
   bool pop(protocol::TelemetryRecord& r);          // consumer (main loop)
   void clear();                                    // consumer, with the producer stopped
   std::uint32_t dropped() const { return dropped_.load(std::memory_order_relaxed); }

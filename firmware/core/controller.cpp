@@ -250,12 +250,12 @@ void Controller::actuate() {
       const q16_t damping = shift_round_sat(
           static_cast<std::int64_t>(a.kd_q24) * out_.joint_velocity_dps_q8[j], 16);
       q16_t volts = q16_sub_sat(q16_mul(a.ks, spring), damping);
-      if (a.polarity < 0) volts = -volts;
       // the muscle law is unbounded in principle: keep the request within +-250 V so the
-      // conversion stays in 32 bits (any limit is far below)
+      // conversion stays in 32 bits (any limit is far below); then the motor's polarity
       constexpr q16_t kMaxRequest = 250 << 16;
       if (volts > kMaxRequest) volts = kMaxRequest;
       if (volts < -kMaxRequest) volts = -kMaxRequest;
+      if (a.polarity < 0) volts = -volts;
       mv = (volts * 125 + (1 << 12)) >> 13;  // V (Q16.16) -> mV: v * 1000 / 65536, rounded
     }
     out_.joint_voltage_request_mv[j] = mv;

@@ -27,8 +27,8 @@ constexpr Crc16Table make_crc16_table() {
   for (unsigned i = 0; i < 256; ++i) {
     auto c = static_cast<std::uint16_t>(i << 8);
     for (int b = 0; b < 8; ++b) {
-      c = (c & 0x8000u) ? static_cast<std::uint16_t>((c << 1) ^ 0x1021u)
-                        : static_cast<std::uint16_t>(c << 1);
+      const unsigned shifted = static_cast<unsigned>(c) << 1;
+      c = static_cast<std::uint16_t>((c & 0x8000u) ? (shifted ^ 0x1021u) : shifted);
     }
     t.v[i] = c;
   }

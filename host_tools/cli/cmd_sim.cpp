@@ -215,6 +215,7 @@ void print_json(const sc::Scenario& scen, const sim::SimResult& r, const gait::G
   j.num("plant_dt_s", scen.config.plant_dt_s);
   j.num("control_dt_s", scen.config.control_dt_s);
   j.num("duration_s", scen.config.duration_s);
+  j.integer("refused_param_changes", r.refused_param_changes);
   j.boolean("as_expected", o.as_expected);
   j.str("outcome", o.summary);
   switch (scen.id) {
@@ -332,6 +333,9 @@ int cmd_sim(const GlobalOptions&, const Args& args) {
   const sc::ScenarioOutcome outcome = sc::judge_scenario(scen, result, metrics);
 
   int rc = outcome.as_expected ? kExitOk : kExitFailure;
+  if (result.refused_param_changes > 0)
+    std::fprintf(stderr, "runbot sim: the controller refused %d of the scenario's parameter changes\n",
+                 result.refused_param_changes);
   const std::string cmd = command_line(args);
   if (!opt.csv_path.empty() && !gait::write_trace_csv_file(opt.csv_path, result.trace, &error)) {
     std::fprintf(stderr, "runbot sim: %s\n", error.c_str());

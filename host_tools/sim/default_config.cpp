@@ -47,13 +47,16 @@ SimConfig default_config(Robot robot) {
     set_theta_es_hip(c.params, 135.0f);
     set_gain_hip(c.params, 3.0f);
   } else {
+    // The ch. 2 walking experiments' values, table 2.4 (hip 115 / 70 deg, g 2; knee 180 / 100
+    // deg, g 1.8 = 0.9 x 2): the parameter table's early.* defaults, set here explicitly so
+    // the robot walks whatever the table says.
     set_or_keep(c.params, ParamId::control_network, 1.0f);
     set_or_keep(c.params, ParamId::control_output_form, 1.0f);
-    // sec. 2.5.2 / table 2.6: Theta_FS,h fixed at 85, knees 180 / 110
-    set_or_keep(c.params, ParamId::early_hip_theta_fs_deg, 85.0f);
-    set_or_keep(c.params, ParamId::early_knee_theta_fs_deg, 110.0f);
-    set_theta_es_hip(c.params, 130.0f);  // middle of its measured stable region
-    set_gain_hip(c.params, 1.75f);
+    set_or_keep(c.params, ParamId::early_hip_theta_fs_deg, 70.0f);
+    set_or_keep(c.params, ParamId::early_knee_theta_es_deg, 180.0f);
+    set_or_keep(c.params, ParamId::early_knee_theta_fs_deg, 100.0f);
+    set_theta_es_hip(c.params, 115.0f);
+    set_gain_hip(c.params, 2.0f);
   }
   return c;
 }

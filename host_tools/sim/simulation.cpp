@@ -20,6 +20,7 @@ double wall_now_s() {
 // A foot that touched within this long is "still the same landing" (contact chatter at
 // landing must not count as several heel strikes).
 constexpr double kHeelStrikeDebounceS = 0.03;
+constexpr double kKneeRearmRad = 20.0 * kPi / 180.0;  // swing flexes ~70 deg, stance buckles < 15
 
 // Fall limits: far outside any walking posture (the trunk pitches a few degrees at most
 // while walking; the hip stays above 80 % of the leg length).
@@ -108,6 +109,7 @@ std::unique_ptr<SimSnapshot> Simulation::snapshot() const {
   if (!c) return nullptr;
   auto snap = std::make_unique<SimSnapshot>();
   snap->plant = plant_->state();
+  snap->event_state = event_state_;
   snap->controller = std::move(c);
   snap->held = held_;
   snap->rng_state = rng_state_;
@@ -128,6 +130,7 @@ std::unique_ptr<SimSnapshot> Simulation::snapshot() const {
 
 void Simulation::restore(const SimSnapshot& snap) {
   plant_->set_state(snap.plant);
+  event_state_ = snap.event_state;
   if (snap.controller) controller_ = snap.controller->clone();
   held_ = snap.held;
   rng_state_ = snap.rng_state;
@@ -200,13 +203,26 @@ bool Simulation::step_tick() {
     x_at_2s_m_ = plant_->state().q[kBaseX];
     have_x_at_2s_ = true;
   }
-  if (config_.record_every_ticks > 0 && tick_count_ % config_.record_every_ticks == 0) record_tick(held_);
+  // last_record() is always the latest tick; the trace keeps every record_every_ticks-th
+  const bool keep = config_.record_every_ticks > 0 && tick_count_ % config_.record_every_ticks == 0;
+  record_tick(held_, keep);
   return !(fell_ && config_.stop_on_fall) && time_s() < config_.duration_s - 1e-12;
 }
 
 void Simulation::run() {
   while (step_tick()) {
   }
+}
+
+bool Simulation::run_until(EventKind kind, int side, double max_s) {
+  const double end = time_s() + max_s;
+  while (time_s() < end - 1e-12) {
+    const bool more = step_tick();
+    for (const Event& e : last_events_)
+      if (e.kind == kind && (side < 0 || e.side == side)) return true;
+    if (!more) return false;
+  }
+  return false;
 }
 
 void Simulation::detect_events() {
@@ -217,6 +233,7 @@ void Simulation::detect_events() {
     if (touching && !was_touching_[f]) {
       if (last_touch_s_[f] < 0.0 || t - last_touch_s_[f] > kHeelStrikeDebounceS) {
         const Event e{EventKind::heel_strike, t, static_cast<int>(f), "foot touched the ground"};
+        event_state_ = plant_->state();
         last_events_.push_back(e);
         trace_.events.push_back(e);
         ++heel_strikes_;
@@ -224,12 +241,18 @@ void Simulation::detect_events() {
     }
     if (touching) last_touch_s_[f] = t;
     was_touching_[f] = touching;
+    // a knee strike re-arms only after the knee has bent kKneeRearmRad away from the stop, so
+    // a straight stance knee resting on its stop is not a stream of strikes
     if (c.knee_at_stop[f] && !knee_at_stop_[f]) {
       const Event e{EventKind::knee_strike, t, static_cast<int>(f), "knee reached its stop"};
+      event_state_ = plant_->state();
       last_events_.push_back(e);
       trace_.events.push_back(e);
+      knee_at_stop_[f] = true;
+    } else if (knee_at_stop_[f]) {
+      const double knee = plant_->state().q[static_cast<std::size_t>(joint_dof(2 * static_cast<int>(f) + 1))];
+      if (knee < (config_.plant.knee_stop_deg - 180.0) * kPi / 180.0 - kKneeRearmRad) knee_at_stop_[f] = false;
     }
-    knee_at_stop_[f] = c.knee_at_stop[f];
   }
 }
 
@@ -260,12 +283,13 @@ void Simulation::check_fall() {
     fall_time_s_ = time_s();
     fall_reason_ = why;
     const Event e{EventKind::fall, fall_time_s_, -1, why};
+    event_state_ = plant_->state();
     last_events_.push_back(e);
     trace_.events.push_back(e);
   }
 }
 
-void Simulation::record_tick(const ControllerOutput& out) {
+void Simulation::record_tick(const ControllerOutput& out, bool keep) {
   const PlantState& s = plant_->state();
   const Kinematics& k = plant_->kinematics();
   const ContactReport& c = plant_->contacts();
@@ -293,7 +317,7 @@ void Simulation::record_tick(const ControllerOutput& out) {
     r.sole[leg] = {low.x, low.y};
   }
   r.trunk_com = {k.com[0].x, k.com[0].y};
-  trace_.ticks.push_back(r);
+  if (keep) trace_.ticks.push_back(r);
 }
 
 SimResult Simulation::take_result() {

@@ -47,7 +47,8 @@ struct SimConfig {
   Terrain terrain;
   std::vector<Push> pushes;
   double duration_s = 10.0;
-  double control_dt_s = 0.001;      // controller tick period (1 kHz)
+  double control_dt_s = 0.001;      // controller tick period (1 kHz); keep it equal to
+                                    // 1 / control.tick_rate_hz, the controller's own dt
   double plant_dt_s = 0.00025;      // plant step: 4 per control tick (docs: convergence)
   Integrator integrator = Integrator::semi_implicit_euler;
   int record_every_ticks = 1;       // 0: record nothing (sweeps)
@@ -125,6 +126,11 @@ class Simulation {
   // Returns false when the run is over (duration reached, or a fall with stop_on_fall).
   bool step_tick();
   void run();  // step_tick() until it returns false
+  // Poincare maps (sec. 2.5.2): step until an event of this kind (side -1: either foot) or
+  // until max_s more seconds have passed / the run ends. True if the event happened; then
+  // state_at_last_event() is the plant state at the integration step that detected it.
+  bool run_until(EventKind kind, int side = -1, double max_s = 5.0);
+  const PlantState& state_at_last_event() const { return event_state_; }
 
   const PlantState& state() const;
   // Starts from another plant state (Poincare maps): the controller keeps its neuron state,
@@ -138,9 +144,10 @@ class Simulation {
   bool set_param(core::ParamId id, float value);  // on the fly, as the main loop would
 
   const SimConfig& config() const { return config_; }
+  const Plant& plant() const { return *plant_; }  // kinematics, contact forces (sim/plant.hpp)
   const Trace& trace() const { return trace_; }
   Trace take_trace();
-  const TickRecord& last_record() const { return last_; }
+  const TickRecord& last_record() const { return last_; }  // the latest tick, recorded or not
   double time_s() const;
   bool fell() const { return fell_; }
   double fall_time_s() const { return fall_time_s_; }
@@ -154,7 +161,7 @@ class Simulation {
   int refused_param_changes() const { return refused_changes_; }
 
  private:
-  void record_tick(const ControllerOutput& out);
+  void record_tick(const ControllerOutput& out, bool keep);
   SimResult summary() const;  // everything but the trace
   void detect_events();
   void check_fall();
@@ -165,6 +172,7 @@ class Simulation {
   Trace trace_;
   TickRecord last_;
   std::vector<Event> last_events_;
+  PlantState event_state_;
   ControllerOutput held_{};
   std::uint64_t rng_state_ = 1;
   long tick_count_ = 0;
@@ -184,6 +192,7 @@ class Simulation {
 
 struct SimSnapshot {
   PlantState plant;
+  PlantState event_state;
   std::unique_ptr<ControllerPort> controller;
   ControllerOutput held{};
   std::uint64_t rng_state = 1;

@@ -1,6 +1,7 @@
 // With motors, friction, knee stops and contact off, the link chain must conserve energy:
 // a wrong Coriolis/centripetal term or an H that does not match it shows up as drift.
 #include <cmath>
+#include <cstdio>
 
 #include "check.hpp"
 #include "plant_test_rig.hpp"
@@ -39,6 +40,7 @@ TEST_CASE("fixed stand: both legs swing as double pendulums, energy drift < 1e-6
   const double scale = test::total_energy_j(plant) - test::total_energy_j(rest_plant);
   REQUIRE(scale > 1e-3);
   const double drift = max_relative_drift(plant, 10.0, 1e-4, scale);
+  std::printf("  fixed stand, RK4 0.1 ms, 10 s: relative energy drift %.2e\n", drift);
   CHECK_LT(drift, 1e-6);
   // and it really moved: the motion is not a trivial rest
   CHECK_GT(std::fabs(plant.state().q[3] - s.q[3]) + std::fabs(plant.state().q[6] - s.q[6]), 1e-3);
@@ -54,7 +56,9 @@ TEST_CASE("floating robot tumbling in free space: energy drift < 1e-6 in 10 s") 
   plant.set_state(s);
   const double e0 = test::total_energy_j(plant);
   REQUIRE(e0 > 1e-4);
-  CHECK_LT(max_relative_drift(plant, 10.0, 1e-4, e0), 1e-6);
+  const double drift = max_relative_drift(plant, 10.0, 1e-4, e0);
+  std::printf("  floating, RK4 0.1 ms, 10 s: relative energy drift %.2e\n", drift);
+  CHECK_LT(drift, 1e-6);
 }
 
 TEST_CASE("floating robot in gravity: energy conserved while it falls") {

@@ -85,6 +85,7 @@ TEST_CASE("flat: walks at 0.3-0.9 m/s with passive phases and short double suppo
 
 TEST_CASE("speed-change: from S to F on the fly, faster by at least 15 %, no fall (fig. 3.7)") {
   const Ran r = run(ScenarioId::speed_change);
+  CHECK_EQ(r.result.refused_param_changes, 0);  // the switch to F really happened
   CHECK(!r.result.fell);
   CHECK_GT(r.outcome.speed_before_mps, 0.2);
   CHECK_GE(r.outcome.speed_gain, scenarios::kSpeedChangeMinGain);

@@ -5,3 +5,9 @@ foreach(t flat_walking convergence snapshot events terrain controllers two_robot
                        LIBS runbot_sim
                        LABELS sim)
 endforeach()
+
+find_package(Threads REQUIRED)
+runbot_add_host_test(NAME sim_walking_parallel
+                     SOURCES test_parallel.cpp
+                     LIBS runbot_sim Threads::Threads
+                     LABELS sim)

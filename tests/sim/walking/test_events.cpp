@@ -32,6 +32,9 @@ TEST_CASE("each step has a heel strike and the landing leg's knee strike before 
   // every swing ends with the knee straightening against its stop
   CHECK_GE(knee[0], heel[0] - 1);
   CHECK_GE(knee[1], heel[1] - 1);
+  // and only then: a stance knee resting on its stop is not a stream of strikes
+  CHECK_LE(knee[0], heel[0] + 2);
+  CHECK_LE(knee[1], heel[1] + 2);
   CHECK_EQ(heel[0] + heel[1], sim.heel_strikes());
 }
 

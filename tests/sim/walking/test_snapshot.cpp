@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "check.hpp"
+#include "sim/foot_contact.hpp"
+#include "sim/multibody.hpp"
 #include "sim/simulation.hpp"
 
 using namespace runbot::sim;
@@ -77,4 +79,30 @@ TEST_CASE("set_state starts from a given plant state") {
   CHECK_NEAR(sim.time_s(), 4.0, 0.0);
   run_for(sim, 0.5);
   CHECK_GT(sim.state().q[kBaseX], s.q[kBaseX]);  // still walking forward from there
+}
+
+TEST_CASE("run_until stops at the next heel strike and gives the state at the impact") {
+  Simulation sim(short_config(20.0));
+  run_for(sim, 3.0);
+  REQUIRE(sim.run_until(EventKind::heel_strike, 0, 2.0));
+  const PlantState at = sim.state_at_last_event();
+  const Event& e = sim.trace().events.back();
+  CHECK(e.kind == EventKind::heel_strike);
+  CHECK_EQ(e.side, 0);
+  CHECK_NEAR(at.t_s, e.t_s, 1e-12);
+  CHECK_LE(sim.time_s() - at.t_s, 0.001 + 1e-9);  // within the tick that found it
+  // at that state the left foot has just reached the ground: touching, barely sunk in
+  const SimConfig c = short_config(20.0);
+  Kinematics k;
+  forward_kinematics(c.plant, at.q, k);
+  const ContactGeometry g = foot_contact(c.plant, c.terrain, k.foot_centre[0], k.angle[shank_body(0)]);
+  CHECK(g.touching);
+  CHECK_LT(g.depth_m, 0.001);
+  // the next left heel strike comes one gait cycle later (two steps)
+  REQUIRE(sim.run_until(EventKind::heel_strike, 0, 2.0));
+  const double cycle = sim.state_at_last_event().t_s - at.t_s;
+  CHECK_GT(cycle, 0.3);
+  CHECK_LT(cycle, 1.5);
+  // and a fall is never reached at the defaults
+  CHECK(!sim.run_until(EventKind::fall, -1, 1.0));
 }

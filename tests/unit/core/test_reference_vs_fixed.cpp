@@ -105,33 +105,38 @@ TEST_CASE("fixed point vs float reference: scripted gait-like trace (30 s)") {
 }
 
 TEST_CASE("fixed point vs float reference: changed parameters, live changes mid-trace") {
-  ParamSet p = combo(0, 0, 0, 1.0f);
-  REQUIRE(p.set(ParamId::hip_gain, 3.45f, true) == SetStatus::ok);
-  REQUIRE(p.set(ParamId::hip_alpha_es, 4.0f, true) == SetStatus::ok);
-  REQUIRE(p.set(ParamId::motor_tau_s, 0.003f, true) == SetStatus::ok);
-  REQUIRE(p.set(ParamId::control_tick_rate_hz, 2000.0f, false) == SetStatus::ok);
-  REQUIRE(p.set(ParamId::hip_right_motor_reversed, 1.0f, false) == SetStatus::ok);
-  REQUIRE(p.set(ParamId::knee_left_voltage_limit_v, 4.0f, false) == SetStatus::ok);
-  const auto trace = testing::random_trace(4242u, 20000);
-  Controller fixed(compile_config(p));
-  ReferenceController ref(p);
-  fixed.set_armed(true);
-  ref.set_armed(true);
-  double worst = 0.0;
-  for (std::size_t t = 0; t < trace.size(); ++t) {
-    if (t == 10000) {  // a live change, as the learner makes it
-      REQUIRE(p.set(ParamId::hip_theta_es_deg, 120.0f, true) == SetStatus::ok);
-      REQUIRE(p.set(ParamId::hip_gain, 2.0f, true) == SetStatus::ok);
-      fixed.configure(compile_config(p));
-      ref.set_params(p);
-    }
-    const TickOutput& a = fixed.tick(trace[t]);
-    const auto& b = ref.tick(trace[t]);
-    for (int j = 0; j < kJointCount; ++j) {
-      worst = std::fmax(worst, std::fabs(voltage_v(a, j) - b.joint_voltage_v[static_cast<std::size_t>(j)]));
+  for (int actuation = 0; actuation < 2; ++actuation) {
+    ParamSet p = combo(0, actuation, 0, 1.0f);
+    REQUIRE(p.set(ParamId::hip_gain, 3.45f, true) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::hip_alpha_es, 4.0f, true) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::motor_tau_s, 0.003f, true) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::control_tick_rate_hz, 2000.0f, false) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::hip_right_motor_reversed, 1.0f, false) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::cal_knee_right_reversed, 1.0f, false) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::knee_left_voltage_limit_v, 4.0f, false) == SetStatus::ok);
+    REQUIRE(p.set(ParamId::muscle_hip_beta, 0.8f, true) == SetStatus::ok);
+    const auto trace = testing::random_trace(4242u, 20000);
+    Controller fixed(compile_config(p));
+    ReferenceController ref(p);
+    fixed.set_armed(true);
+    ref.set_armed(true);
+    double worst = 0.0;
+    for (std::size_t t = 0; t < trace.size(); ++t) {
+      if (t == 10000) {  // a live change, as the learner makes it
+        REQUIRE(p.set(ParamId::hip_theta_es_deg, 120.0f, true) == SetStatus::ok);
+        REQUIRE(p.set(ParamId::hip_gain, 2.0f, true) == SetStatus::ok);
+        REQUIRE(p.set(ParamId::muscle_hip_l0_deg, 100.0f, true) == SetStatus::ok);
+        fixed.configure(compile_config(p));
+        ref.set_params(p);
+      }
+      const TickOutput& a = fixed.tick(trace[t]);
+      const auto& b = ref.tick(trace[t]);
+      for (int j = 0; j < kJointCount; ++j) {
+        worst = std::fmax(worst, std::fabs(voltage_v(a, j) - b.joint_voltage_v[static_cast<std::size_t>(j)]));
+      }
       CHECK_LE(std::abs(a.joint_voltage_mv[1]), 4000);
     }
+    std::printf("  changed parameters (%s): worst |dV| = %.4f V\n", actuation ? "muscle" : "direct", worst);
+    CHECK_LT(worst, 0.05);
   }
-  std::printf("  changed parameters: worst |dV| = %.4f V\n", worst);
-  CHECK_LT(worst, 0.05);
 }

@@ -7,7 +7,8 @@ runbot_add_host_test(NAME unit_protocol_serial_service
           ${CMAKE_SOURCE_DIR}/firmware/app/serial_service.cpp
           ${CMAKE_SOURCE_DIR}/firmware/app/telemetry.cpp
           ${CMAKE_SOURCE_DIR}/firmware/app/protocol_device.cpp
-  LIBS runbot_protocol runbot_core runbot_drivers_fake
+          ${CMAKE_SOURCE_DIR}/firmware/app/param_store_link.cpp
+  LIBS runbot_protocol runbot_core runbot_drivers_fake runbot_drivers_portable
   LABELS unit)
 target_include_directories(unit_protocol_serial_service PRIVATE ${CMAKE_SOURCE_DIR}/firmware/app)
 runbot_add_host_test(NAME unit_protocol_link_client SOURCES test_link_client.cpp

@@ -12,6 +12,9 @@
 #include "core/controller_config.hpp"
 #include "core/parameters.hpp"
 #include "drivers/fake/fake_uart.hpp"
+#include "drivers/fake/power_cut_flash.hpp"
+#include "drivers/param_store.hpp"
+#include "param_store_link.hpp"
 #include "protocol/dispatcher.hpp"
 #include "protocol/frame.hpp"
 #include "protocol/requests.hpp"
@@ -175,6 +178,37 @@ TEST_CASE("arm through the protocol reaches the controller; set recompiles") {
   b.send(MsgType::reboot, 4);  // a walking robot is never reset by accident
   b.run(2);
   CHECK(!b.device.reboot_requested());
+}
+
+TEST_CASE("save and load through the protocol reach the drivers' parameter store") {
+  Board b;
+  drivers::fake::PowerCutFlash flash;
+  drivers::ParamStore store(flash, true);
+  app::ParamStoreLink link;
+  link.store = &store;
+  link.armed = &b.controller;
+  app::ProtocolDevice::Parts parts = b.parts();
+  parts.store = link.hooks();
+  app::ProtocolDevice device(b.params, parts);
+  Dispatcher d(b.params, device);
+  auto call = [&](MsgType t) {
+    Frame f;
+    f.type = static_cast<std::uint8_t>(t);
+    std::uint8_t out[kMaxPayload];
+    std::uint8_t rt = 0;
+    REQUIRE(d.handle(f, out, sizeof out, rt) >= 1u);
+    return static_cast<Status>(out[0]);
+  };
+  CHECK(call(MsgType::load_params) == Status::storage_error);  // nothing stored yet
+  REQUIRE(b.params.set(core::ParamId::hip_gain, 3.3f, false) == core::SetStatus::ok);
+  CHECK(call(MsgType::save_params) == Status::ok);
+  REQUIRE(b.params.set(core::ParamId::hip_gain, 1.0f, false) == core::SetStatus::ok);
+  CHECK(call(MsgType::load_params) == Status::ok);
+  CHECK_NEAR(b.params.get(core::ParamId::hip_gain), 3.3, 1e-6);
+  CHECK(b.applies >= 1);  // the loaded values went to the controller config
+  b.controller.set_armed(true);
+  CHECK(call(MsgType::save_params) == Status::armed);  // no flash erase while walking
+  CHECK_EQ(store.saves(), 1u);
 }
 
 TEST_CASE("record conversion: centidegrees, millivolts, 8-bit neurons, contact flags") {
