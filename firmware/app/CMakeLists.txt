@@ -1,9 +1,15 @@
 # The firmware image for the robot board: runbot-firmware.elf (+ .bin, .hex, .map).
 add_executable(runbot-firmware
   main.cpp
-  banner.cpp)
+  banner.cpp
+  # the serial protocol's main-loop side (protocol engineer): serial_link.hpp is the seam
+  serial_link.cpp
+  serial_service.cpp
+  telemetry.cpp
+  protocol_device.cpp
+  param_store_link.cpp)
 target_include_directories(runbot-firmware PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${RUNBOT_VERSION_HEADER_DIR})
-target_link_libraries(runbot-firmware PRIVATE runbot_core runbot_protocol)
+target_link_libraries(runbot-firmware PRIVATE runbot_core runbot_protocol runbot_drivers_board)
 runbot_firmware_rules(runbot-firmware)
 runbot_firmware_image(runbot-firmware)
 

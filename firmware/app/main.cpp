@@ -7,6 +7,9 @@
 #include "bsp/boot.hpp"
 #include "bsp/console.hpp"
 #include "bsp/control_tick.hpp"
+#include "drivers/sensor_sample.hpp"
+#include "drivers/stm32/board_drivers.hpp"
+#include "serial_link.hpp"
 
 namespace {
 
@@ -14,11 +17,16 @@ constexpr std::uint32_t kControlRateHz = 1000u;
 
 struct ControlContext {
   volatile std::uint32_t ticks = 0;
+  runbot::drivers::board::BoardDrivers* drivers = nullptr;  // set before the tick starts
+  runbot::core::SensorSample sample{};                      // this tick's sensors
 };
 
 // Interrupt context: integer only, bounded time.
 void control_tick(void* context) {
   auto* ctx = static_cast<ControlContext*>(context);
+  if (ctx->drivers != nullptr) {
+    runbot::drivers::read_sensor_sample(ctx->drivers->analog, ctx->drivers->encoder, ctx->sample);
+  }
   ctx->ticks = ctx->ticks + 1u;
 }
 
@@ -30,6 +38,9 @@ int main() {
   const bsp::BootInfo boot = bsp::init();
   bsp::console_init(boot.clocks);
   runbot::app::print_banner(boot);
+  bsp::console_write(runbot::drivers::board::banner_line(boot.emulator));
+  bsp::console_write("\n");
+  g_control.drivers = &runbot::drivers::board::init(boot);  // bridges off, ADC running
 
   if (!bsp::start_control_tick(boot.clocks, kControlRateHz, control_tick, &g_control)) {
     bsp::console_write("control tick: cannot make 1000 Hz from this clock\n");

@@ -75,9 +75,9 @@ constexpr double kSlopeUp_rad = 0.05;                  // fig. 4.5: 0.05 rad up
 constexpr double kPushAt_s = 5.0;
 constexpr double kPushDuration_s = 0.1;
 // A backward push on the trunk (as a hand catching it): 0.75 N for 0.1 s is 0.075 N s on the
-// 0.19 kg robot; measured, it slows a gait cycle by about 20 %. Forward pushes above about
-// 0.4 N make the simulated robot fall (the trunk pitches over, the dominant fall), so the
-// scenario pushes backward (docs/simulator-results.md).
+// 0.19 kg robot; measured, it slows a gait cycle by about 20 %. Forward pushes are the weak
+// side (0.5 N survives on every seed, 0.75 N on 2 of 5, 1 N on none: the trunk pitches over,
+// the dominant fall), so the scenario pushes backward (docs/simulator-results.md).
 constexpr double kPushForce_n = -0.75;
 
 const std::vector<ScenarioInfo> kScenarios = {
