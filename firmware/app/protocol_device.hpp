@@ -37,6 +37,7 @@ class ProtocolDevice final : public protocol::Device {
     ParamStoreHooks store;
     const char* board = "stm32f405";
     std::uint16_t tick_hz = 1000;
+    std::uint8_t status_flags = 0;   // protocol::HelloFlag: params from defaults, store in RAM
   };
 
   ProtocolDevice(core::ParamSet& params, const Parts& parts) : params_(params), p_(parts) {}
@@ -54,6 +55,7 @@ class ProtocolDevice final : public protocol::Device {
   protocol::Status request_reboot() override;
   const char* board_name() const override { return p_.board; }
   std::uint16_t tick_hz() const override { return p_.tick_hz; }
+  std::uint8_t status_flags() const override { return p_.status_flags; }
 
   // The service is built after the device (it needs the dispatcher, which needs the device).
   void attach_service(SerialService* service) { p_.service = service; }

@@ -42,6 +42,8 @@ void serial_link_init(const SerialLinkParts& parts) {
   p.uart = parts.uart;
   p.board = parts.board;
   p.tick_hz = parts.tick_hz;
+  p.status_flags = static_cast<std::uint8_t>((parts.params_are_defaults ? static_cast<unsigned>(protocol::kHelloParamsAreDefaults) : 0u) |
+                                             (parts.store_in_ram ? static_cast<unsigned>(protocol::kHelloStoreInRam) : 0u));
   if (parts.store != nullptr) {
     g_store_link.store = parts.store;
     g_store_link.armed = parts.controller;

@@ -25,6 +25,8 @@ struct SerialLinkParts {
   void (*reboot)() = nullptr;                // bsp::system_reset; nullptr: not available
   const char* board = "stm32f405";
   std::uint16_t tick_hz = 1000;
+  bool params_are_defaults = false;  // drivers::LoadReport::defaults_in_use at boot
+  bool store_in_ram = false;         // drivers::LoadReport::ram_backed
 };
 
 void serial_link_init(const SerialLinkParts& parts);

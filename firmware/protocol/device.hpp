@@ -36,6 +36,8 @@ class Device {
   // Reset after the reply has left the UART (the app decides when that is).
   virtual Status request_reboot() { return Status::not_available; }
   virtual const char* board_name() const { return "unknown"; }
+  // HelloFlag bits other than armed (where the parameters came from at boot).
+  virtual std::uint8_t status_flags() const { return 0; }
   virtual std::uint16_t tick_hz() const { return 1000; }
 
  protected:

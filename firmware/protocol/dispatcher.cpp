@@ -62,6 +62,7 @@ Status on_hello(WireReader& r, WireWriter& w, const Device& dev) {
   copy_str(h.firmware_name, sizeof h.firmware_name, build_info::kName);
   copy_str(h.git_revision, sizeof h.git_revision, build_info::kGitRevision);
   copy_str(h.board, sizeof h.board, dev.board_name());
+  h.flags = static_cast<std::uint8_t>(dev.status_flags() | (dev.armed() ? static_cast<unsigned>(kHelloArmed) : 0u));
   encode(w, h);
   return Status::ok;
 }

@@ -85,6 +85,7 @@ void encode(WireWriter& w, const HelloReply& m) {
   w.str(m.firmware_name, sizeof m.firmware_name - 1);
   w.str(m.git_revision, sizeof m.git_revision - 1);
   w.str(m.board, sizeof m.board - 1);
+  w.u8(m.flags);
 }
 
 bool decode(WireReader& r, HelloReply& m) {
@@ -99,6 +100,7 @@ bool decode(WireReader& r, HelloReply& m) {
   r.str(m.firmware_name, sizeof m.firmware_name);
   r.str(m.git_revision, sizeof m.git_revision);
   r.str(m.board, sizeof m.board);
+  m.flags = r.u8();
   return r.done();
 }
 

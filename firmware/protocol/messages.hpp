@@ -72,6 +72,12 @@ struct HelloReply {
   char firmware_name[32] = {};
   char git_revision[24] = {};
   char board[32] = {};
+  std::uint8_t flags = 0;         // HelloFlag bits
+};
+enum HelloFlag : std::uint8_t {
+  kHelloArmed = 1u << 0,
+  kHelloParamsAreDefaults = 1u << 1,  // no valid stored record was loaded at boot
+  kHelloStoreInRam = 1u << 2,         // the parameter store is RAM (QEMU): lost at power-off
 };
 void encode(WireWriter& w, const HelloReply& m);
 bool decode(WireReader& r, HelloReply& m);

@@ -5,6 +5,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/time.h>
@@ -144,6 +145,7 @@ int main(int argc, char** argv) {
   const std::string chardev = "tcp:127.0.0.1:" + std::to_string(port) + ",server=on,wait=off,nodelay=on";
   const pid_t qpid = ::fork();
   if (qpid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // QEMU never outlives this test (a CTest timeout kill)
     const std::string log = g_tmp + "/qemu.log";
     std::freopen(log.c_str(), "w", stderr);
     std::freopen("/dev/null", "w", stdout);
@@ -182,6 +184,9 @@ int main(int argc, char** argv) {
   EXPECT(std::strtoul(json_string(r.out, "dictionary_hash").c_str(), nullptr, 16) ==
              runbot::core::param_dictionary_hash(),
          "hash %s", json_string(r.out, "dictionary_hash").c_str());
+  // Fresh QEMU: nothing stored, so the defaults are in use and the emulator's store is RAM.
+  EXPECT(r.out.find("\"params_are_defaults\": true") != std::string::npos, "%s", r.out.c_str());
+  EXPECT(r.out.find("\"store_in_ram\": true") != std::string::npos, "%s", r.out.c_str());
   const long tick_hz = json_number(r.out, "tick_hz");
   EXPECT(tick_hz == 1000, "tick_hz %ld", tick_hz);
 

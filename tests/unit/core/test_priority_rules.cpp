@@ -50,6 +50,9 @@ TEST_CASE("why: with rule 3 broken the knee extensor keeps pushing past Theta_ES
   const SensorSample s = testing::make_sample(120, 179, 100, 150, 3.0, 0.1);
   ParamSet good;
   ParamSet broken;
+  // The rules are stated for the absolute output u of eq. 3.4 (the thesis's form).
+  REQUIRE(good.set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
+  REQUIRE(broken.set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
   REQUIRE(broken.set(ParamId::weight_w_sm, 20.0f, true) == SetStatus::ok);
   Controller a(compile_config(good)), b(compile_config(broken));
   for (int i = 0; i < 200; ++i) {

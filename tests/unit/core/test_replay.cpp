@@ -107,6 +107,7 @@ TEST_CASE("replay: --network, --actuation and --set change the run") {
   write_trace("replay_test_in_deg.csv", 300, false);
   std::string h;
   ReplayOptions base = options("replay_test_in_deg.csv", "replay_test_base.csv");
+  base.sets = {{"hip.gain", "2.5"}};
   REQUIRE(run_replay(base).status == ReplayStatus::ok);
   ReplayOptions gain = options("replay_test_in_deg.csv", "replay_test_gain.csv");
   gain.sets = {{"hip.gain", "1.25"}};

@@ -142,6 +142,12 @@ TEST_CASE("hello reports protocol, dictionary hash and size from the core's tabl
   CHECK_EQ(m.dictionary_hash, runbot::core::param_dictionary_hash());
   CHECK_EQ(m.max_payload, kMaxPayload);
   CHECK_EQ(std::string(m.board), "test-board");
+  CHECK_EQ(m.flags, 0);
+  h.dev.is_armed = true;
+  CHECK(h.call(MsgType::hello, {}, &body) == Status::ok);
+  WireReader r2(body.data(), body.size());
+  REQUIRE(decode(r2, m));
+  CHECK_EQ(m.flags, kHelloArmed);
   CHECK(h.call(MsgType::hello, {1}) == Status::bad_request);
 }
 

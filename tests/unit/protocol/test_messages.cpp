@@ -91,6 +91,7 @@ TEST_CASE("hello reply round trips") {
     random_str(rng, a.firmware_name, sizeof a.firmware_name);
     random_str(rng, a.git_revision, sizeof a.git_revision);
     random_str(rng, a.board, sizeof a.board);
+    a.flags = static_cast<std::uint8_t>(rng());
     HelloReply b;
     REQUIRE(round_trip(a, b));
     CHECK_EQ(b.protocol_version, a.protocol_version);
@@ -101,6 +102,7 @@ TEST_CASE("hello reply round trips") {
     CHECK_EQ(std::string(b.firmware_name), std::string(a.firmware_name));
     CHECK_EQ(std::string(b.git_revision), std::string(a.git_revision));
     CHECK_EQ(std::string(b.board), std::string(a.board));
+    CHECK_EQ(b.flags, a.flags);
   }
 }
 
