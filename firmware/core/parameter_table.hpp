@@ -37,14 +37,16 @@ enum class ParamType : std::uint8_t { real = 0, integer = 1, boolean = 2, choice
     "reflex network: 0 = RunBot (ch.3, fig.3.3), 1 = earlier robot (ch.2, fig.2.5)")          \
   X(control_actuation, "control.actuation", "", choice, 0, 1, 0, false,                        \
     "0 = direct drive (eq.3.5 / eq.2.9), 1 = muscle pair per joint (eqs.4.2-4.4 via eq.4.12)") \
-  X(control_output_form, "control.output_form", "", choice, 0, 1, 0, false,                    \
+  X(control_output_form, "control.output_form", "", choice, 0, 1, 1, false,                    \
     "motor-neuron output: 0 = absolute u (eq.3.4), 1 = u minus its resting value u(y=0), "    \
-    "clamped at 0 (idle neurons then drive nothing)")                                         \
+    "clamped at 0 (idle neurons then drive nothing); default 1: with 0 and Theta_M = 1 the "  \
+    "idle stance-hip extensor pushes ~2 V and the simulated robot never walks")               \
   X(control_tick_rate_hz, "control.tick_rate_hz", "Hz", integer, 100, 10000, 1000, false,      \
     "control tick (timer interrupt) rate; every discretisation uses dt = 1/rate")             \
   /* ---- RunBot network (ch.3, section 3.3.1) ---- */                                        \
-  X(hip_theta_es_deg, "hip.theta_es_deg", "deg", real, 60, 150, 110, true,                     \
-    "Theta_ES,h: hip extensor sensor threshold (eq.3.1), tuned (fig.3.6); also AEA")          \
+  X(hip_theta_es_deg, "hip.theta_es_deg", "deg", real, 60, 150, 135, true,                     \
+    "Theta_ES,h: hip extensor sensor threshold (eq.3.1), tuned (fig.3.6); also AEA; default " \
+    "135 = middle of the simulator's stable region (115-140, docs/simulator-model.md)")       \
   X(hip_theta_fs_deg, "hip.theta_fs_deg", "deg", real, 30, 120, 85, true,                      \
     "Theta_FS,h: hip flexor sensor threshold (eq.3.2), 85 deg (section 3.3.1)")               \
   X(knee_theta_es_deg, "knee.theta_es_deg", "deg", real, 90, 200, 175, true,                   \
@@ -79,9 +81,9 @@ enum class ParamType : std::uint8_t { real = 0, integer = 1, boolean = 2, choice
     "W_SM: |weight| angle sensor -> its motor neuron (inhibitory), 30")                       \
   X(motor_amplifier_m, "motor.amplifier_m", "V", real, 0, 10, 3, false,                        \
     "M: magnitude of the servo amplifier (eq.3.5), 3 on RunBot")                              \
-  X(hip_gain, "hip.gain", "", real, 0, 3.45, 2.5, true,                                        \
+  X(hip_gain, "hip.gain", "", real, 0, 3.45, 3.0, true,                                        \
     "G_M,h: hip motor-neuron gain (eq.3.5), tuned; capped at 3.45 (fig.3.6: above destroys "  \
-    "the hip motor); 2.5 = middle of the stable area (appendix B)")                           \
+    "the hip motor); default 3.0 walks in the simulator with Theta_ES,h 135")                 \
   X(knee_gain_ratio, "knee.gain_ratio", "", real, 0, 1.5, 0.9, true,                           \
     "G_M,k = ratio * G_M,h, 0.9 (section 3.3.1)")                                             \
   X(hip_eq41_symmetric, "hip.eq41_symmetric", "", boolean, 0, 1, 0, false,                     \

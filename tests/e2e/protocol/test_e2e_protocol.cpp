@@ -199,10 +199,10 @@ int main(int argc, char** argv) {
   EXPECT(r.out.find("\"name\": \"hip.theta_es_deg\"") != std::string::npos, "no hip.theta_es_deg");
 
   // ---- set / get -------------------------------------------------------------------------
-  r = tool("set hip.gain 3.0 hip.theta_es_deg 120");
+  r = tool("set hip.gain 3.2 hip.theta_es_deg 120");
   EXPECT(r.rc == 0, "set failed: %s", r.err.c_str());
   r = tool("get hip.gain hip.theta_es_deg");
-  EXPECT(r.rc == 0 && r.out == "hip.gain = 3\nhip.theta_es_deg = 120\n", "get: '%s'", r.out.c_str());
+  EXPECT(r.rc == 0 && r.out == "hip.gain = 3.2\nhip.theta_es_deg = 120\n", "get: '%s'", r.out.c_str());
   r = tool("set hip.gain 3.5");  // fig. 3.6: above 3.45 destroys the hip motor
   EXPECT(r.rc == 4, "out of range accepted (rc %d)", r.rc);
   EXPECT(r.err.find("out_of_range") != std::string::npos, "stderr: %s", r.err.c_str());
@@ -213,18 +213,18 @@ int main(int argc, char** argv) {
   r = tool("set control.tick_rate_hz 999.5");
   EXPECT(r.rc == 4 && r.err.find("wrong_type") != std::string::npos, "integer: rc %d %s", r.rc, r.err.c_str());
   r = tool("get hip.gain");
-  EXPECT(r.out == "hip.gain = 3\n", "a refused set changed the value: %s", r.out.c_str());
+  EXPECT(r.out == "hip.gain = 3.2\n", "a refused set changed the value: %s", r.out.c_str());
 
   // ---- dump / defaults / restore ---------------------------------------------------------
   const std::string dump = g_tmp + "/dump.txt";
   r = tool("dump --output " + dump);
   EXPECT(r.rc == 0, "dump failed: %s", r.err.c_str());
   const std::string text = slurp(dump);
-  EXPECT(text.find("hip.gain = 3\n") != std::string::npos, "dump lacks hip.gain = 3");
+  EXPECT(text.find("hip.gain = 3.2\n") != std::string::npos, "dump lacks hip.gain = 3.2");
   r = tool("defaults");
   EXPECT(r.rc == 0, "defaults: %s", r.err.c_str());
   r = tool("get hip.gain");
-  EXPECT(r.out == "hip.gain = 2.5\n", "defaults: %s", r.out.c_str());
+  EXPECT(r.out == "hip.gain = 3\n", "defaults: %s", r.out.c_str());
   {
     std::ofstream f(dump, std::ios::app);
     f << "retired.thing = 4\nhip.alpha_es = 1000\n";
@@ -232,13 +232,13 @@ int main(int argc, char** argv) {
   r = tool("restore --strict " + dump);
   EXPECT(r.rc == 1, "strict restore with bad lines: rc %d", r.rc);
   r = tool("get hip.gain");
-  EXPECT(r.out == "hip.gain = 2.5\n", "strict restore applied something: %s", r.out.c_str());
+  EXPECT(r.out == "hip.gain = 3\n", "strict restore applied something: %s", r.out.c_str());
   r = tool("restore " + dump);
   EXPECT(r.rc == 1, "restore with unknown names should exit 1, got %d", r.rc);
   EXPECT(r.err.find("'retired.thing' is not a parameter") != std::string::npos, "report: %s", r.err.c_str());
   EXPECT(r.err.find("hip.alpha_es = 1000 is out of range") != std::string::npos, "report: %s", r.err.c_str());
   r = tool("get hip.gain hip.theta_es_deg");
-  EXPECT(r.out == "hip.gain = 3\nhip.theta_es_deg = 120\n", "restore did not apply: %s", r.out.c_str());
+  EXPECT(r.out == "hip.gain = 3.2\nhip.theta_es_deg = 120\n", "restore did not apply: %s", r.out.c_str());
 
   // ---- save / load (QEMU: the drivers' RAM-backed store) -----------------------------------
   r = tool("save");
@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
   r = tool("load");
   EXPECT(r.rc == 0, "load: rc %d %s", r.rc, r.err.c_str());
   r = tool("get hip.gain");
-  EXPECT(r.out == "hip.gain = 3\n", "load did not bring back the saved value: %s", r.out.c_str());
+  EXPECT(r.out == "hip.gain = 3.2\n", "load did not bring back the saved value: %s", r.out.c_str());
   r = tool("arm");
   EXPECT(r.rc == 0, "arm: %s", r.err.c_str());
   r = tool("save");

@@ -36,9 +36,5 @@ else()
 endif()
 target_include_directories(${_fuzz_target} PRIVATE ${CMAKE_SOURCE_DIR}/firmware ${RUNBOT_VERSION_HEADER_DIR})
 runbot_strict_warnings(${_fuzz_target})
-# gcc 12 with -fsanitize=undefined reports a sign conversion inside core/crc.hpp's constexpr
-# table builder (c << 1 on a promoted uint16_t) that it does not report without the
-# sanitizer; the header is the lead's, so only this instrumented build relaxes that one.
-target_compile_options(${_fuzz_target} PRIVATE -Wno-sign-conversion)
 add_test(NAME fuzz_protocol COMMAND ${_fuzz_cmd})
 set_tests_properties(fuzz_protocol PROPERTIES LABELS fuzz TIMEOUT 60)

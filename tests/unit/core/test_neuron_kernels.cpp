@@ -15,13 +15,16 @@ constexpr int HL = 0, KL = 1, HR = 2, KR = 3;
 
 // 0.1 deg per count and 1 mV per count: raw counts then read as round numbers
 ParamSet round_number_calibration() {
-  ParamSet p;
+  ParamSet p = testing::thesis_params();
   for (const char* n : {"cal.hip_left.gain_deg_per_count", "cal.knee_left.gain_deg_per_count",
                         "cal.hip_right.gain_deg_per_count", "cal.knee_right.gain_deg_per_count"}) {
     REQUIRE(p.set(n, 0.1f, false) == SetStatus::ok);
   }
   REQUIRE(p.set("cal.piezo_left.gain_v_per_count", 0.001f, false) == SetStatus::ok);
   REQUIRE(p.set("cal.piezo_right.gain_v_per_count", 0.001f, false) == SetStatus::ok);
+  // the hand-computed points below are at the thesis's Theta_ES,h = 110 (the table's
+  // default is the simulator's tuned 135)
+  REQUIRE(p.set("hip.theta_es_deg", 110.0f, false) == SetStatus::ok);
   return p;
 }
 
@@ -73,7 +76,7 @@ TEST_CASE("early-network sensor neurons: ES active below, FS active above (eqs.2
 
 TEST_CASE("leaky integrator: exact discretisation y_n = x (1 - exp(-n dt/tau)), u = sigma(y - Theta)") {
   for (float tau : {0.010f, 0.005f, 0.0023f}) {
-    ControllerConfig cfg = compile_config(ParamSet{});
+    ControllerConfig cfg = compile_config(testing::thesis_params());
     // one sensor neuron with alpha 0 (rho = 0.5 always) feeding one motor neuron with w = 4
     cfg.sensor_count = 1;
     cfg.sensors[0] = SensorNeuronConfig{kInputAngle, 0, 0};  // sensor neuron 0 = slot ES hip L
@@ -98,7 +101,8 @@ TEST_CASE("idle motor neuron: u = sigma(-Theta_M) = 0.27 absolute, 0 relative to
   // every joint between its thresholds, equal piezos: the only input left is the ground-
   // contact neurons' rest output W_GM sigma(-alpha_G Theta_G) = 10 sigma(-4) = 0.18
   const SensorSample mid = testing::make_sample(100, 150, 100, 150, 0.0, 0.0);
-  ParamSet p;
+  ParamSet p = testing::thesis_params();
+  REQUIRE(p.set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
   Controller absolute(compile_config(p));
   REQUIRE(p.set(ParamId::control_output_form, 1.0f, false) == SetStatus::ok);
   Controller relative(compile_config(p));
@@ -111,7 +115,7 @@ TEST_CASE("idle motor neuron: u = sigma(-Theta_M) = 0.27 absolute, 0 relative to
   CHECK_NEAR(u_flexor(absolute.last(), HL), logistic(y_rest - 1.0), 2e-4);
   CHECK_NEAR(u_extensor(relative.last(), HL), logistic(y_rest - 1.0) - logistic(-1.0), 2e-4);
   // with y = 0 exactly (a fresh neuron): sigma(-Theta_M) = 0.2689 absolute, 0 relative
-  ControllerConfig cfg = compile_config(ParamSet{});
+  ControllerConfig cfg = compile_config(testing::thesis_params());
   cfg.sensor_count = 0;
   Controller bare(cfg);
   const TickOutput& o = bare.tick(mid);
@@ -123,7 +127,7 @@ TEST_CASE("idle motor neuron: u = sigma(-Theta_M) = 0.27 absolute, 0 relative to
 }
 
 TEST_CASE("direct drive eq.3.5: V = M G (u_E - u_F), G_knee = 0.9 G_hip, polarity flips the sign") {
-  ParamSet p;
+  ParamSet p = testing::thesis_params();
   Controller c(compile_config(p));
   REQUIRE(p.set(ParamId::knee_right_motor_reversed, 1.0f, false) == SetStatus::ok);
   Controller flipped(compile_config(p));
@@ -144,7 +148,7 @@ TEST_CASE("direct drive eq.3.5: V = M G (u_E - u_F), G_knee = 0.9 G_hip, polarit
 }
 
 TEST_CASE("reflex logic of fig.3.5: left contact flexes the left hip, swings the right leg") {
-  Controller c(compile_config(ParamSet{}));
+  Controller c(compile_config(testing::thesis_params()));
   c.set_armed(true);
   // left foot loaded, every joint between its thresholds
   SensorSample s = testing::make_sample(100, 150, 100, 150, 3.0, 0.1);
@@ -166,7 +170,7 @@ TEST_CASE("reflex logic of fig.3.5: left contact flexes the left hip, swings the
 }
 
 TEST_CASE("early network logic: ground contact selects through the inter-neurons") {
-  ParamSet p;
+  ParamSet p = testing::thesis_params();
   REQUIRE(p.set(ParamId::control_network, 1.0f, false) == SetStatus::ok);
   Controller c(compile_config(p));
   c.set_armed(true);
@@ -186,7 +190,8 @@ TEST_CASE("the prototype's fact: absolute u drives ~2 V from an idle extensor, r
   // left hip behind Theta_FS,h (flexor sensor inhibits FM), feet unloaded: only the idle
   // extensor motor neuron is left (plus the contact neurons' rest output 10 sigma(-4))
   const SensorSample s = testing::make_sample(80, 150, 100, 150, 0.0, 0.0);
-  ParamSet p;
+  ParamSet p = testing::thesis_params();
+  REQUIRE(p.set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
   Controller absolute(compile_config(p));
   REQUIRE(p.set(ParamId::control_output_form, 1.0f, false) == SetStatus::ok);
   Controller relative(compile_config(p));

@@ -111,6 +111,7 @@ TEST_CASE("every parameter: below min, above max, NaN, inf, fraction, not-live-w
 
 TEST_CASE("cross rules: flexor threshold stays below extensor threshold, eq.4.1 included") {
   ParamSet p;
+  REQUIRE(p.set(ParamId::hip_theta_es_deg, 110.0f, false) == SetStatus::ok);  // thesis value
   expect_refused(p, ParamId::hip_theta_fs_deg, 115.0f, false, SetStatus::cross_rule, "fs above es");
   expect_refused(p, ParamId::hip_theta_es_deg, 80.0f, false, SetStatus::cross_rule, "es below fs");
   expect_refused(p, ParamId::knee_theta_fs_deg, 176.0f, false, SetStatus::cross_rule, "knee");

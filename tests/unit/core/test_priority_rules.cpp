@@ -51,8 +51,11 @@ TEST_CASE("why: with rule 3 broken the knee extensor keeps pushing past Theta_ES
   ParamSet good;
   ParamSet broken;
   // The rules are stated for the absolute output u of eq. 3.4 (the thesis's form).
-  REQUIRE(good.set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
-  REQUIRE(broken.set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
+  // Theta_ES,h = 110 puts the left hip (120) past its AEA, so the stretch receptor fires.
+  for (ParamSet* p : {&good, &broken}) {
+    REQUIRE(p->set(ParamId::control_output_form, 0.0f, false) == SetStatus::ok);
+    REQUIRE(p->set(ParamId::hip_theta_es_deg, 110.0f, false) == SetStatus::ok);
+  }
   REQUIRE(broken.set(ParamId::weight_w_sm, 20.0f, true) == SetStatus::ok);
   Controller a(compile_config(good)), b(compile_config(broken));
   for (int i = 0; i < 200; ++i) {

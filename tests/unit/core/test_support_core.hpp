@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/board_io.hpp"
+#include "core/parameters.hpp"
 
 namespace runbot::core::testing {
 
@@ -34,5 +35,16 @@ inline SensorSample make_sample(double hip_l, double knee_l, double hip_r, doubl
 }
 
 inline double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+// The thesis's own values where the table's defaults are the simulator's tuned ones
+// (absolute output eq. 3.4, Theta_ES,h = 110, G_M,h = 2.5): the hand-computed points of
+// the kernel tests are worked out for these.
+inline ParamSet thesis_params() {
+  ParamSet p;
+  (void)p.set(ParamId::control_output_form, 0.0f, false);
+  (void)p.set(ParamId::hip_theta_es_deg, 110.0f, false);
+  (void)p.set(ParamId::hip_gain, 2.5f, false);
+  return p;
+}
 
 }  // namespace runbot::core::testing

@@ -213,9 +213,9 @@ TEST_CASE("get returns values and flags unknown ids per item") {
   const auto v = Harness::values(body);
   REQUIRE(v.size() == 3u);
   CHECK(v[0].status == Status::ok);
-  CHECK_NEAR(v[0].value, 2.5, 1e-6);
+  CHECK_NEAR(v[0].value, runbot::core::param_info(ParamId::hip_gain).default_value, 1e-6);
   CHECK(v[1].status == Status::unknown_param);
-  CHECK_NEAR(v[2].value, 110, 1e-6);
+  CHECK_NEAR(v[2].value, runbot::core::param_info(ParamId::hip_theta_es_deg).default_value, 1e-6);
   CHECK(h.call(MsgType::get_params, {0}) == Status::bad_request);        // zero items
   CHECK(h.call(MsgType::get_params, {2, 1, 0}) == Status::bad_request);  // count says 2, 1 given
 }
@@ -240,9 +240,10 @@ TEST_CASE("a refused set changes nothing, even the items before it, and says why
   REQUIRE(v.size() == 2u);
   CHECK(v[0].status == Status::ok);
   CHECK(v[1].status == Status::out_of_range);
-  CHECK_NEAR(v[0].value, 110.0, 1e-6);  // the value in effect: unchanged
-  CHECK_NEAR(h.params.get(ParamId::hip_theta_es_deg), 110.0, 1e-6);
-  CHECK_NEAR(h.params.get(ParamId::hip_gain), 2.5, 1e-6);
+  const float es_default = runbot::core::param_info(ParamId::hip_theta_es_deg).default_value;
+  CHECK_NEAR(v[0].value, es_default, 1e-6);  // the value in effect: unchanged
+  CHECK_NEAR(h.params.get(ParamId::hip_theta_es_deg), es_default, 1e-6);
+  CHECK_NEAR(h.params.get(ParamId::hip_gain), runbot::core::param_info(ParamId::hip_gain).default_value, 1e-6);
   CHECK_EQ(h.dev.params_changed_calls, 0);
 
   v = h.set({{id_of(ParamId::control_tick_rate_hz), 1000.5f}}, st);
@@ -251,10 +252,10 @@ TEST_CASE("a refused set changes nothing, even the items before it, and says why
   CHECK(st == Status::not_finite);
   v = h.set({{9999, 1.0f}}, st);
   CHECK(st == Status::unknown_param);
-  // Theta_FS,h above Theta_ES,h breaks a cross rule.
-  v = h.set({{id_of(ParamId::hip_theta_fs_deg), 115.0f}}, st);
+  // Theta_ES,h below Theta_FS,h (85) breaks a cross rule.
+  v = h.set({{id_of(ParamId::hip_theta_es_deg), 80.0f}}, st);
   CHECK(st == Status::cross_rule);
-  CHECK_NEAR(h.params.get(ParamId::hip_theta_fs_deg), 85.0, 1e-6);
+  CHECK_NEAR(h.params.get(ParamId::hip_theta_es_deg), es_default, 1e-6);
 }
 
 TEST_CASE("both hip thresholds move in one set whatever their order (cross rule)") {
@@ -290,13 +291,13 @@ TEST_CASE("while armed: live parameters change, the others are refused") {
 TEST_CASE("save, load, defaults, arm, disarm reach the device") {
   Harness h;
   Status st;
-  h.set({{id_of(ParamId::hip_gain), 3.0f}}, st);
+  h.set({{id_of(ParamId::hip_gain), 3.2f}}, st);
   CHECK(h.call(MsgType::save_params, {}) == Status::ok);
   CHECK_EQ(h.dev.saves, 1);
   CHECK(h.call(MsgType::default_params, {}) == Status::ok);
-  CHECK_NEAR(h.params.get(ParamId::hip_gain), 2.5, 1e-6);
+  CHECK_NEAR(h.params.get(ParamId::hip_gain), runbot::core::param_info(ParamId::hip_gain).default_value, 1e-6);
   CHECK(h.call(MsgType::load_params, {}) == Status::ok);
-  CHECK_NEAR(h.params.get(ParamId::hip_gain), 3.0, 1e-6);
+  CHECK_NEAR(h.params.get(ParamId::hip_gain), 3.2, 1e-6);
   CHECK(h.call(MsgType::arm, {}) == Status::ok);
   CHECK(h.dev.is_armed);
   CHECK(h.call(MsgType::disarm, {}) == Status::ok);

@@ -61,7 +61,7 @@ TEST_CASE("decimal parsing and printing without the C library") {
 
 TEST_CASE("get and set by name, refusals say why, nothing changes") {
   Console k;
-  CHECK_EQ(k.type("get hip.gain\r"), "hip.gain = 2.5\r\n");
+  CHECK_EQ(k.type("get hip.gain\r"), "hip.gain = 3\r\n");
   CHECK_EQ(k.type("set hip.gain 3.2\n"), "hip.gain = 3.2\r\n");
   CHECK_NEAR(k.params.get(core::ParamId::hip_gain), 3.2, 1e-6);
   CHECK_EQ(k.type("set hip.gain 3.6\r"), "error: out_of_range\r\n");
@@ -93,5 +93,5 @@ TEST_CASE("binary frames are never taken for console lines") {
   CHECK_EQ(k.type(std::string("\xff\xfe get hip.gain\r")), "");
   CHECK_EQ(k.type("arm\r"), "");
   CHECK(!k.dev.is_armed);
-  CHECK_EQ(k.type(std::string("\0", 1) + "get hip.gain\r"), "hip.gain = 2.5\r\n");
+  CHECK_EQ(k.type(std::string("\0", 1) + "get hip.gain\r"), "hip.gain = 3\r\n");
 }
