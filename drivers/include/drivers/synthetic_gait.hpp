@@ -5,7 +5,8 @@
 //   cycle: kCycleTicks (2 s at 1 kHz); the left leg leads, the right is half a cycle later
 //   hip:   triangle 2048 +- 400 counts (about +-26 deg with the default 270 deg/4095 map)
 //   knee:  2048 counts straight; flexes by up to 500 counts in the second (swing) half
-//   piezo: 2500 counts (~2 V) while that leg is in stance (first half), 40 counts in swing
+//   piezo: 3100 counts (2.5 V) while that leg is in stance (first half), 40 counts in swing:
+//          clearly above the 2 V contact threshold (eqs. 2.5/2.6, contact.step_threshold_v)
 //   supply: 1489 counts (12 V through the 11:1 divider)
 #pragma once
 
@@ -22,7 +23,7 @@ class SyntheticGait : public AnalogInputs {
   static constexpr std::int32_t kMidCounts = 2048;
   static constexpr std::int32_t kHipSwingCounts = 400;
   static constexpr std::int32_t kKneeFlexCounts = 500;
-  static constexpr std::uint16_t kPiezoStanceCounts = 2500;
+  static constexpr std::uint16_t kPiezoStanceCounts = 3100;
   static constexpr std::uint16_t kPiezoSwingCounts = 40;
   static constexpr std::uint16_t kSupplyCounts = 1489;
 
