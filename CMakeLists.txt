@@ -44,8 +44,10 @@ elseif(RUNBOT_TARGET STREQUAL "stm32f405")
   add_subdirectory(tests/target)
 elseif(RUNBOT_TARGET STREQUAL "cortex-m0plus")
   include(RunbotFirmwareImage)
-  # Size report of the portable libraries on a core without an FPU.
+  # Size report of the portable libraries on a core without an FPU: the archives (an upper
+  # bound) and the core linked into a minimal bare program (what a port really pays).
   runbot_library_size_report(core-size runbot_core runbot_protocol)
+  add_subdirectory(tests/portability)
 else()
   message(FATAL_ERROR "Unknown RUNBOT_TARGET '${RUNBOT_TARGET}' (host, stm32f405, cortex-m0plus)")
 endif()
