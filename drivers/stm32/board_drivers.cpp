@@ -35,9 +35,9 @@ stm32::Stm32AnalogInputs* g_adc = nullptr;
 
 void enable_clocks() {
   auto& rcc = bsp::rcc::regs();
-  rcc.AHB1ENR = rcc.AHB1ENR | bd::kAhb1EnGpioABC | bd::kAhb1EnDma2;
-  rcc.APB1ENR = rcc.APB1ENR | bd::kApb1EnTim3 | bd::kApb1EnTim4;
-  rcc.APB2ENR = rcc.APB2ENR | bd::kApb2EnTim8 | bd::kApb2EnUsart1 | bd::kApb2EnAdc1;
+  rcc.AHB1ENR = rcc.AHB1ENR | bd::kAhb1Enables;
+  rcc.APB1ENR = rcc.APB1ENR | bd::kApb1Enables;
+  rcc.APB2ENR = rcc.APB2ENR | bd::kApb2Enables;
   (void)rcc.APB2ENR;  // RM0090 7.3: a read-back lets the enable take effect before use
 }
 

@@ -5,6 +5,7 @@
 #include "bsp/clock.hpp"
 
 #include "bsp/rcc.hpp"
+#include "bsp/regs/flash.hpp"
 
 namespace bsp {
 
@@ -13,13 +14,6 @@ namespace {
 constexpr std::uint32_t kHseHz = 8000000u;
 constexpr std::uint32_t kHsiHz = 16000000u;
 constexpr std::uint32_t kReadyPolls = 200000u;  // ~10 ms at 16 MHz: HSE starts in ~2 ms
-
-// FLASH_ACR (0x40023C00): latency, prefetch, instruction and data caches.
-constexpr std::uintptr_t kFlashAcr = 0x40023C00u;
-constexpr std::uint32_t kAcrLatency5 = 5u;
-constexpr std::uint32_t kAcrPrften = 1u << 8;
-constexpr std::uint32_t kAcrIcen = 1u << 9;
-constexpr std::uint32_t kAcrDcen = 1u << 10;
 
 bool wait_for(std::uint32_t mask) {
   auto& rcc = rcc::regs();
@@ -40,12 +34,12 @@ ClockTree hsi_tree() {
 ClockTree pll_tree(ClockSource source) {
   ClockTree t;
   t.source = source;
-  t.sysclk_hz = 168000000u;
-  t.hclk_hz = 168000000u;
-  t.pclk1_hz = 42000000u;
-  t.pclk2_hz = 84000000u;
-  t.tim_apb1_hz = 84000000u;
-  t.tim_apb2_hz = 168000000u;
+  t.sysclk_hz = kDesignSysclkHz;
+  t.hclk_hz = kDesignSysclkHz;
+  t.pclk1_hz = kDesignPclk1Hz;
+  t.pclk2_hz = kDesignPclk2Hz;
+  t.tim_apb1_hz = kDesignTimApb1Hz;
+  t.tim_apb2_hz = kDesignTimApb2Hz;
   return t;
 }
 
@@ -87,8 +81,8 @@ ClockTree configure_clocks(bool emulator) {
     return hsi_tree();
   }
 
-  auto& acr = *reinterpret_cast<volatile std::uint32_t*>(kFlashAcr);
-  acr = kAcrLatency5 | kAcrPrften | kAcrIcen | kAcrDcen;
+  auto& acr = flash::regs().ACR;
+  acr = flash::kAcrLatency5 | flash::kAcrPrften | flash::kAcrIcen | flash::kAcrDcen;
 
   // HPRE /1 (bits 7:4 = 0), PPRE1 /4 (bits 12:10 = 0b101), PPRE2 /2 (bits 15:13 = 0b100).
   std::uint32_t cfgr = rcc.CFGR;
@@ -100,7 +94,7 @@ ClockTree configure_clocks(bool emulator) {
   }
   // The switch did not happen: go back to HSI and report it.
   rcc.CFGR = rcc.CFGR & ~rcc::kCfgrSwMask;
-  acr = kAcrPrften | kAcrIcen | kAcrDcen;
+  acr = flash::kAcrPrften | flash::kAcrIcen | flash::kAcrDcen;
   return hsi_tree();
 }
 

@@ -2,33 +2,25 @@
 // so a dead or unclocked UART loses text instead of hanging the boot.
 #include "bsp/console.hpp"
 
-#include "bsp/mmio.hpp"
+#include "bsp/board.hpp"
 #include "bsp/rcc.hpp"
+#include "bsp/regs/gpio.hpp"
+#include "bsp/regs/usart.hpp"
 
 namespace bsp {
 
 namespace {
 
-struct UsartRegs {  // 0x40011000 (USART1)
-  Reg SR, DR, BRR, CR1, CR2, CR3, GTPR;
-};
-struct GpioRegs {   // 0x40020000 (GPIOA)
-  Reg MODER, OTYPER, OSPEEDR, PUPDR, IDR, ODR, BSRR, LCKR, AFR[2];
-};
-
-constexpr std::uintptr_t kUsart1 = 0x40011000u;
-constexpr std::uintptr_t kGpioA = 0x40020000u;
-constexpr std::uint32_t kSrTxe = 1u << 7;
-constexpr std::uint32_t kCr1Ue = 1u << 13;
-constexpr std::uint32_t kCr1Te = 1u << 3;
-constexpr std::uint32_t kCr1Re = 1u << 2;
+constexpr unsigned kTxPin = board::kUartTxPin.pin;  // PA9  USART1_TX
+constexpr unsigned kRxPin = board::kUartRxPin.pin;  // PA10 USART1_RX
+constexpr unsigned kAfUsart1 = board::kUartAf;
+static_assert(board::kUartTxPin.port == board::kPortA && board::kUartRxPin.port == board::kPortA,
+              "the console enables GPIOA only");
 constexpr std::uint32_t kTxePolls = 100000u;
 
-UsartRegs& usart() { return block_at<UsartRegs>(kUsart1); }
-
 void put(char c) {
-  auto& u = usart();
-  for (std::uint32_t i = 0; i < kTxePolls && (u.SR & kSrTxe) == 0u; ++i) {
+  auto& u = usart::usart1();
+  for (std::uint32_t i = 0; i < kTxePolls && (u.SR & usart::kSrTxe) == 0u; ++i) {
   }
   u.DR = static_cast<std::uint8_t>(c);
 }
@@ -41,17 +33,18 @@ void console_init(const ClockTree& clocks, std::uint32_t baud) {
   rcc.APB2ENR = rcc.APB2ENR | rcc::kApb2EnUsart1;
 
   // PA9 (TX), PA10 (RX): alternate function 7, high speed, RX pulled up (idle high).
-  auto& gpio = block_at<GpioRegs>(kGpioA);
-  gpio.MODER = (gpio.MODER & ~((3u << 18) | (3u << 20))) | (2u << 18) | (2u << 20);
-  gpio.OSPEEDR = gpio.OSPEEDR | (3u << 18) | (3u << 20);
-  gpio.PUPDR = (gpio.PUPDR & ~(3u << 20)) | (1u << 20);
-  gpio.AFR[1] = (gpio.AFR[1] & ~((0xFu << 4) | (0xFu << 8))) | (7u << 4) | (7u << 8);
+  auto& gpio = gpio::port(0);
+  gpio::set_alternate(gpio, kTxPin, kAfUsart1);
+  gpio::set_alternate(gpio, kRxPin, kAfUsart1);
+  gpio::set_speed_high(gpio, kTxPin);
+  gpio::set_speed_high(gpio, kRxPin);
+  gpio::set_pull(gpio, kRxPin, gpio::Pull::up);
 
   // Oversampling by 16: BRR = fPCLK / baud, rounded (mantissa.fraction in 12.4).
-  auto& u = usart();
+  auto& u = usart::usart1();
   u.CR1 = 0u;
   u.BRR = (clocks.pclk2_hz + baud / 2u) / baud;
-  u.CR1 = kCr1Ue | kCr1Te | kCr1Re;
+  u.CR1 = usart::kCr1Ue | usart::kCr1Te | usart::kCr1Re;
 }
 
 void console_write(const char* text) {

@@ -5,6 +5,9 @@
 
 #include <cstdint>
 
+#include "bsp/clock.hpp"
+#include "bsp/rcc.hpp"
+
 namespace bsp::board {
 
 struct Pin {
@@ -13,13 +16,13 @@ struct Pin {
 };
 inline constexpr std::uint8_t kPortA = 0, kPortB = 1, kPortC = 2;
 
-// ---- Clocks (must match bsp/clock.hpp's design point; the drivers take the measured
-// ClockTree at init, these are the values the unit tests and the docs use) ----
-inline constexpr std::uint32_t kSysclkHz = 168000000u;
-inline constexpr std::uint32_t kPclk1Hz = 42000000u;
-inline constexpr std::uint32_t kPclk2Hz = 84000000u;
-inline constexpr std::uint32_t kTimApb1Hz = 84000000u;   // TIM2..5: x2 of APB1
-inline constexpr std::uint32_t kTimApb2Hz = 168000000u;  // TIM1, TIM8: x2 of APB2
+// ---- Clocks: bsp/clock.hpp's design point (the drivers take the measured ClockTree at
+// init; these are the values the unit tests and the docs use) ----
+inline constexpr std::uint32_t kSysclkHz = kDesignSysclkHz;
+inline constexpr std::uint32_t kPclk1Hz = kDesignPclk1Hz;
+inline constexpr std::uint32_t kPclk2Hz = kDesignPclk2Hz;
+inline constexpr std::uint32_t kTimApb1Hz = kDesignTimApb1Hz;  // TIM2..5: x2 of APB1
+inline constexpr std::uint32_t kTimApb2Hz = kDesignTimApb2Hz;  // TIM1, TIM8: x2 of APB2
 
 // ---- Analog inputs: ADC1, regular scan of 7 channels, order = core::SensorSample ----
 // Scan order index: 0..3 joint pots (hip_left, knee_left, hip_right, knee_right),
@@ -97,13 +100,10 @@ inline constexpr unsigned kParamSectorCount = 2u;
 // ---- Watchdog ----
 inline constexpr std::uint32_t kWatchdogTimeoutMs = 100u;  // main loop must kick within this
 
-// ---- Clock enables the drivers need (RCC, RM0090 7.3.10 / 7.3.13 / 7.3.14) ----
-inline constexpr std::uint32_t kAhb1EnGpioABC = (1u << 0) | (1u << 1) | (1u << 2);
-inline constexpr std::uint32_t kAhb1EnDma2 = 1u << 22;
-inline constexpr std::uint32_t kApb1EnTim3 = 1u << 1;
-inline constexpr std::uint32_t kApb1EnTim4 = 1u << 2;
-inline constexpr std::uint32_t kApb2EnTim8 = 1u << 1;
-inline constexpr std::uint32_t kApb2EnUsart1 = 1u << 4;
-inline constexpr std::uint32_t kApb2EnAdc1 = 1u << 8;
+// ---- Clock enables the drivers need (the bits are in bsp/rcc.hpp) ----
+inline constexpr std::uint32_t kAhb1Enables = rcc::kAhb1EnGpioA | rcc::kAhb1EnGpioB |
+                                              rcc::kAhb1EnGpioC | rcc::kAhb1EnDma2;
+inline constexpr std::uint32_t kApb1Enables = rcc::kApb1EnTim3 | rcc::kApb1EnTim4;
+inline constexpr std::uint32_t kApb2Enables = rcc::kApb2EnTim8 | rcc::kApb2EnUsart1 | rcc::kApb2EnAdc1;
 
 }  // namespace bsp::board

@@ -6,6 +6,13 @@
 
 namespace bsp {
 
+// The design point (RM0090 6.3: HSE 8 MHz, PLL M 8 N 336 P 2, AHB /1, APB1 /4, APB2 /2).
+inline constexpr std::uint32_t kDesignSysclkHz = 168000000u;
+inline constexpr std::uint32_t kDesignPclk1Hz = 42000000u;
+inline constexpr std::uint32_t kDesignPclk2Hz = 84000000u;
+inline constexpr std::uint32_t kDesignTimApb1Hz = 2u * kDesignPclk1Hz;  // APB prescaler != 1: x2
+inline constexpr std::uint32_t kDesignTimApb2Hz = 2u * kDesignPclk2Hz;
+
 enum class ClockSource : std::uint8_t {
   hse_pll,        // the design point: 8 MHz crystal, PLL to 168 MHz
   hsi,            // fallback: HSE or PLL did not start in time, running on the 16 MHz HSI

@@ -50,9 +50,16 @@ inline constexpr std::uint32_t kCsrSftRstf = 1u << 28;
 inline constexpr std::uint32_t kCsrIwdgRstf = 1u << 29;
 inline constexpr std::uint32_t kCsrWwdgRstf = 1u << 30;
 inline constexpr std::uint32_t kCsrLpwrRstf = 1u << 31;
-// Enable bits used by the BSP itself
+// Peripheral clock enables (RM0090 7.3.10 AHB1ENR, 7.3.13 APB1ENR, 7.3.14 APB2ENR)
 inline constexpr std::uint32_t kAhb1EnGpioA = 1u << 0;
+inline constexpr std::uint32_t kAhb1EnGpioB = 1u << 1;
+inline constexpr std::uint32_t kAhb1EnGpioC = 1u << 2;
+inline constexpr std::uint32_t kAhb1EnDma2 = 1u << 22;
 inline constexpr std::uint32_t kApb1EnTim2 = 1u << 0;
+inline constexpr std::uint32_t kApb1EnTim3 = 1u << 1;
+inline constexpr std::uint32_t kApb1EnTim4 = 1u << 2;
+inline constexpr std::uint32_t kApb2EnTim8 = 1u << 1;
 inline constexpr std::uint32_t kApb2EnUsart1 = 1u << 4;
+inline constexpr std::uint32_t kApb2EnAdc1 = 1u << 8;
 
 }  // namespace bsp::rcc

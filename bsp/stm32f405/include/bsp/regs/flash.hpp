@@ -24,6 +24,9 @@ inline FlashRegs& regs() { return block_at<FlashRegs>(kBase); }
 inline constexpr std::uint32_t kKey1 = 0x45670123u;
 inline constexpr std::uint32_t kKey2 = 0xCDEF89ABu;
 // ACR
+inline constexpr std::uint32_t kAcrLatency5 = 5u;  // 5 wait states: 150-168 MHz at 2.7-3.6 V
+inline constexpr std::uint32_t kAcrPrften = 1u << 8;
+inline constexpr std::uint32_t kAcrIcen = 1u << 9;
 inline constexpr std::uint32_t kAcrDcen = 1u << 10;
 inline constexpr std::uint32_t kAcrDcrst = 1u << 12;
 // SR

@@ -32,9 +32,11 @@ static_assert(offsetof(TimRegs, CNT) == 0x24, "RM0090 TIMx_CNT offset");
 static_assert(offsetof(TimRegs, CCR) == 0x34, "RM0090 TIMx_CCR1 offset");
 static_assert(offsetof(TimRegs, BDTR) == 0x44, "RM0090 TIMx_BDTR offset");
 
+inline constexpr std::uintptr_t kTim2Base = 0x40000000u;  // 32-bit: the instruction counter
 inline constexpr std::uintptr_t kTim3Base = 0x40000400u;
 inline constexpr std::uintptr_t kTim4Base = 0x40000800u;
 inline constexpr std::uintptr_t kTim8Base = 0x40010400u;
+inline TimRegs& tim2() { return block_at<TimRegs>(kTim2Base); }
 inline TimRegs& tim3() { return block_at<TimRegs>(kTim3Base); }
 inline TimRegs& tim4() { return block_at<TimRegs>(kTim4Base); }
 inline TimRegs& tim8() { return block_at<TimRegs>(kTim8Base); }
