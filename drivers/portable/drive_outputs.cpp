@@ -14,8 +14,6 @@ DriverConfig make_driver_config(const core::ParamSet& p) {
                                            p.get(ParamId::cal_piezo_left_gain_v_per_count));
   c.contact[1] = make_piezo_contact_config(threshold_v, hysteresis_v, p.get(ParamId::cal_piezo_right_offset_v),
                                            p.get(ParamId::cal_piezo_right_gain_v_per_count));
-  c.boom = make_boom_speed_config(p.get(ParamId::boom_length_m), p.get(ParamId::boom_counts_per_rev),
-                                  p.get(ParamId::boom_speed_tau_s), p.get(ParamId::control_tick_rate_hz));
   return c;
 }
 

@@ -1,6 +1,6 @@
 // From the core's tick output to the H-bridges, and the drivers' settings from the one
-// parameter table (no second list): joint voltage limits, piezo contact thresholds,
-// boom speed scaling. make_driver_config runs in the main loop (floats); bridge_commands
+// parameter table (no second list): joint voltage limits and piezo contact thresholds (the
+// boom speed is the core's, TickOutput::boom_speed_mps). make_driver_config runs in the main loop (floats); bridge_commands
 // runs in the control tick (integers).
 #pragma once
 
@@ -8,7 +8,6 @@
 
 #include "core/controller.hpp"
 #include "core/parameters.hpp"
-#include "drivers/boom_speed.hpp"
 #include "drivers/duty.hpp"
 #include "drivers/hbridge.hpp"
 #include "drivers/piezo_contact.hpp"
@@ -18,7 +17,6 @@ namespace runbot::drivers {
 struct DriverConfig {
   std::int32_t voltage_limit_mv[core::kJointCount];
   PiezoContactConfig contact[core::kFootCount];
-  BoomSpeedConfig boom;
 };
 
 DriverConfig make_driver_config(const core::ParamSet& params);

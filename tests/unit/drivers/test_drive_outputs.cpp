@@ -14,7 +14,7 @@
 using namespace runbot;
 using namespace runbot::drivers;
 
-TEST_CASE("driver config: limits, contact thresholds and boom scale from the parameter table") {
+TEST_CASE("driver config: limits and contact thresholds from the parameter table") {
   core::ParamSet p;
   REQUIRE(p.set(core::ParamId::knee_right_voltage_limit_v, 6.5f, false) == core::SetStatus::ok);
   const DriverConfig c = make_driver_config(p);
@@ -22,7 +22,6 @@ TEST_CASE("driver config: limits, contact thresholds and boom scale from the par
   CHECK_EQ(c.voltage_limit_mv[3], 6500);
   CHECK_EQ(c.contact[0].on_adc, 2482);
   CHECK_EQ(c.contact[1].off_adc, 1862);
-  CHECK_NEAR(static_cast<double>(c.boom.um_per_s_per_count_q16) / 65536.0, 1533980.8, 1.0);
 }
 
 TEST_CASE("bridge commands: duty from the core's voltage and supply; off when disarmed") {

@@ -3,7 +3,6 @@
 #include <cstdlib>
 
 #include "check.hpp"
-#include "drivers/boom_speed.hpp"
 #include "drivers/quad_encoder.hpp"
 #include "drivers/stm32/encoder_stm32.hpp"
 
@@ -47,38 +46,4 @@ TEST_CASE("encoder: TIM4 in encoder mode 3, full 16-bit range, counting read thr
   CHECK_EQ(enc.count(), 65000 - 65536);  // read as -536: the counter went backwards from 0
   t.CNT = 200;
   CHECK_EQ(enc.count(), 200);
-}
-
-TEST_CASE("boom speed: 2 pi L counts/cpr per second, filtered with tau") {
-  // 0.8 m/s (the thesis's fastest RunBot walk) on a 1 m boom, 4096 counts/rev, 1 kHz.
-  const BoomSpeedConfig cfg = make_boom_speed_config(1.0f, 4096.0f, 0.1f, 1000.0f);
-  BoomSpeed v;
-  const double counts_per_tick = 0.8 / (2.0 * 3.14159265358979 * 1.0) * 4096.0 / 1000.0;
-  std::int32_t count = 0x7FFFFF00;  // start near the 32-bit wrap: the difference still works
-  v.reset(count);
-  double exact = static_cast<double>(count);
-  for (int t = 0; t < 2000; ++t) {
-    exact += counts_per_tick;
-    const auto next = static_cast<std::int64_t>(exact);
-    count = static_cast<std::int32_t>(static_cast<std::uint32_t>(next & 0xFFFFFFFF));
-    v.update(count, cfg);
-  }
-  CHECK_NEAR(v.speed_mm_s(), 800, 25);  // after 20 time constants, quantisation ripple left
-  // Backwards is negative.
-  BoomSpeed back;
-  back.reset(0);
-  double e2 = 0;
-  for (int t = 0; t < 2000; ++t) {
-    e2 -= counts_per_tick;
-    back.update(static_cast<std::int32_t>(e2), cfg);
-  }
-  CHECK_NEAR(back.speed_mm_s(), -800, 25);
-}
-
-TEST_CASE("boom speed: the boom length scales the speed") {
-  const BoomSpeedConfig one = make_boom_speed_config(1.0f, 4096.0f, 0.001f, 1000.0f);
-  const BoomSpeedConfig two = make_boom_speed_config(2.0f, 4096.0f, 0.001f, 1000.0f);
-  // one count per tick = 2 pi L / 4096 m per ms
-  CHECK_NEAR(static_cast<double>(one.um_per_s_per_count_q16) / 65536.0, 1533980.8, 1.0);
-  CHECK_NEAR(static_cast<double>(two.um_per_s_per_count_q16) / 65536.0, 3067961.6, 1.0);
 }
