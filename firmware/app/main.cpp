@@ -6,6 +6,7 @@
 #include <new>
 
 #include "banner.hpp"
+#include "bsp/board.hpp"
 #include "bsp/boot.hpp"
 #include "bsp/console.hpp"
 #include "bsp/control_tick.hpp"
@@ -16,35 +17,26 @@
 #include "drivers/control_io.hpp"
 #include "drivers/drive_outputs.hpp"
 #include "drivers/param_set_store.hpp"
-#include "drivers/sensor_sample.hpp"
 #include "drivers/stm32/board_drivers.hpp"
 #include "serial_link.hpp"
 
 namespace {
 
-constexpr std::uint32_t kControlRateHz = 1000u;
-
 struct ControlContext {
-  volatile std::uint32_t ticks = 0;
-  runbot::drivers::board::BoardDrivers* drivers = nullptr;  // set before the tick starts
   runbot::core::SensorSample sample{};                      // this tick's sensors
   runbot::core::Controller* controller = nullptr;           // set before the tick starts
-  runbot::drivers::ControlIo* io = nullptr;
+  runbot::drivers::ControlIo* io = nullptr;                 // set before the tick starts
   runbot::drivers::DriverConfig driver_config{};            // main loop writes it, tick masked
 };
 
-// Interrupt context: integer only, bounded time.
+// Interrupt context: integer only, bounded time. One tick = one sensor snapshot, one
+// controller tick, one bridge update, one telemetry record (docs/interfaces.md).
 void control_tick(void* context) {
   auto* ctx = static_cast<ControlContext*>(context);
-  if (ctx->io != nullptr && ctx->controller != nullptr) {
-    ctx->io->read(ctx->sample);
-    const runbot::core::TickOutput& out = ctx->controller->tick(ctx->sample);
-    ctx->io->write(out, ctx->driver_config);
-    runbot::app::serial_link_on_tick(out, bsp::control_tick_overruns());  // telemetry ring
-  } else if (ctx->drivers != nullptr) {
-    runbot::drivers::read_sensor_sample(ctx->drivers->analog, ctx->drivers->encoder, ctx->sample);
-  }
-  ctx->ticks = ctx->ticks + 1u;
+  ctx->io->read(ctx->sample);
+  const runbot::core::TickOutput& out = ctx->controller->tick(ctx->sample);
+  ctx->io->write(out, ctx->driver_config);
+  runbot::app::serial_link_on_tick(out, bsp::control_tick_overruns());  // telemetry ring
 }
 
 ControlContext g_control;  // the ISR's state; reached only through the tick's context pointer
@@ -74,8 +66,7 @@ int main() {
   runbot::app::print_banner(boot);
   bsp::console_write(runbot::drivers::board::banner_line(boot.emulator));
   bsp::console_write("\n");
-  g_control.drivers = &runbot::drivers::board::init(boot);  // bridges off, ADC running
-  runbot::drivers::board::BoardDrivers& drv = *g_control.drivers;
+  runbot::drivers::board::BoardDrivers& drv = runbot::drivers::board::init(boot);  // bridges off, ADC running
   // From here USART1 belongs to drivers::Uart (the polled console must not be used).
 
   // Parameters: the store's newest valid record, else the defaults (LoadReport says which).
@@ -95,20 +86,34 @@ int main() {
   link.store = &drv.params;
   link.reboot = &bsp::system_reset;
   link.board = boot.emulator ? "stm32f405 (QEMU netduinoplus2)" : "stm32f405";
-  link.tick_hz = static_cast<std::uint16_t>(kControlRateHz);
+  // control.tick_rate_hz is not live: a new rate takes effect at the next boot (after save).
+  const auto tick_hz = static_cast<std::uint32_t>(g_params.get(runbot::core::ParamId::control_tick_rate_hz));
+  link.tick_hz = static_cast<std::uint16_t>(tick_hz);
   link.params_are_defaults = loaded.defaults_in_use;  // `runbot info` shows it
   link.store_in_ram = loaded.ram_backed;
   runbot::app::serial_link_init(link);
 
-  const char* tick_line = "control tick: 1000 Hz (SysTick)\r\n";
-  if (!bsp::start_control_tick(boot.clocks, kControlRateHz, control_tick, &g_control)) {
-    tick_line = "control tick: cannot make 1000 Hz from this clock\r\n";
+  // One text line after the banner (hosts skip text between frames).
+  char tick_line[96] = "control tick: ";  // the longest line below is 80
+  std::size_t n = 14;
+  if (bsp::start_control_tick(boot.clocks, tick_hz, control_tick, &g_control)) {
+    char digits[10];
+    std::size_t d = 0;
+    for (std::uint32_t v = tick_hz; v != 0u && d < sizeof digits; v /= 10u) digits[d++] = static_cast<char>('0' + v % 10u);
+    while (d > 0) tick_line[n++] = digits[--d];
+    for (const char* t = " Hz (SysTick)\r\n"; *t != '\0'; ++t) tick_line[n++] = *t;
+  } else {
+    for (const char* t = "NOT RUNNING: control.tick_rate_hz cannot be made from this clock\r\n"; *t != '\0'; ++t)
+      tick_line[n++] = *t;
   }
-  std::size_t n = 0;
-  while (tick_line[n] != '\0') ++n;
-  drv.uart.write(reinterpret_cast<const std::uint8_t*>(tick_line), n);  // text: hosts skip it
+  drv.uart.write(reinterpret_cast<const std::uint8_t*>(tick_line), n);
 
+  // A hung main loop resets the board (bridges off at reset). The timeout is longer than a
+  // parameter-store sector erase (<= 0.5 s, during which the CPU stalls on flash fetches
+  // and cannot kick), so a save never ends in a watchdog reset.
+  (void)drv.watchdog.start(bsp::board::kWatchdogTimeoutMs);
   for (;;) {
+    drv.watchdog.kick();
     runbot::app::serial_link_poll();  // bounded work per pass, never waits
   }
 }

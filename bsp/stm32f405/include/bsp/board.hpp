@@ -98,7 +98,10 @@ inline constexpr unsigned kParamSectorFirst = 2u;
 inline constexpr unsigned kParamSectorCount = 2u;
 
 // ---- Watchdog ----
-inline constexpr std::uint32_t kWatchdogTimeoutMs = 100u;  // main loop must kick within this
+// The main loop must kick within this. Longer than the worst-case erase of a 16 KiB
+// parameter sector (0.5 s, RM0090/datasheet; the CPU stalls meanwhile), with the LSI's
+// spread (17-47 kHz: 1 s nominal is 0.68-1.9 s).
+inline constexpr std::uint32_t kWatchdogTimeoutMs = 1000u;
 
 // ---- Clock enables the drivers need (the bits are in bsp/rcc.hpp) ----
 inline constexpr std::uint32_t kAhb1Enables = rcc::kAhb1EnGpioA | rcc::kAhb1EnGpioB |
