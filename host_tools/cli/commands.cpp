@@ -1,4 +1,4 @@
-// The one list of `runbot` subcommands. Each is implemented in cmd_<group>.cpp.
+// The one list of `runbot` subcommands. Each is implemented in a cmd_<name or group>.cpp.
 #include "command.hpp"
 
 namespace runbot::cli {
@@ -7,23 +7,31 @@ namespace runbot::cli {
 int cmd_sim(const GlobalOptions&, const Args&);
 // cmd_replay.cpp
 int cmd_replay(const GlobalOptions&, const Args&);
-// cmd_device.cpp: commands that talk to the firmware over --port
+// Commands that talk to the firmware over --port (device_session.hpp):
+// cmd_info.cpp
 int cmd_info(const GlobalOptions&, const Args&);
+// cmd_params.cpp
 int cmd_params(const GlobalOptions&, const Args&);
 int cmd_get(const GlobalOptions&, const Args&);
 int cmd_set(const GlobalOptions&, const Args&);
+// cmd_simple_requests.cpp
 int cmd_save(const GlobalOptions&, const Args&);
 int cmd_load(const GlobalOptions&, const Args&);
 int cmd_defaults(const GlobalOptions&, const Args&);
-int cmd_dump(const GlobalOptions&, const Args&);
-int cmd_restore(const GlobalOptions&, const Args&);
 int cmd_arm(const GlobalOptions&, const Args&);
 int cmd_disarm(const GlobalOptions&, const Args&);
-int cmd_telemetry(const GlobalOptions&, const Args&);
-int cmd_monitor(const GlobalOptions&, const Args&);
-int cmd_learn(const GlobalOptions&, const Args&);
-int cmd_faults(const GlobalOptions&, const Args&);
 int cmd_reboot(const GlobalOptions&, const Args&);
+// cmd_dump_restore.cpp
+int cmd_dump(const GlobalOptions&, const Args&);
+int cmd_restore(const GlobalOptions&, const Args&);
+// cmd_telemetry.cpp
+int cmd_telemetry(const GlobalOptions&, const Args&);
+// cmd_monitor.cpp
+int cmd_monitor(const GlobalOptions&, const Args&);
+// cmd_learn.cpp
+int cmd_learn(const GlobalOptions&, const Args&);
+// cmd_faults.cpp
+int cmd_faults(const GlobalOptions&, const Args&);
 // cmd_plot.cpp
 int cmd_plot(const GlobalOptions&, const Args&);
 

@@ -14,6 +14,17 @@ std::vector<std::uint8_t> build(void (*fill)(WireWriter&, const void*), const vo
   return buf;
 }
 
+// The end of a request whose reply carries one message: the link result r, else the
+// firmware's status, else the body decoded into out (bad_reply when it does not decode).
+template <typename Message>
+Result decode_reply(Result r, const Reply& rep, Message& out, Status& status) {
+  if (r != Result::ok) return r;
+  status = rep.status;
+  if (status != Status::ok) return Result::ok;
+  WireReader rd(rep.body.data(), rep.body.size());
+  return decode(rd, out) ? Result::ok : Result::bad_reply;
+}
+
 }  // namespace
 
 Result DeviceClient::call(MsgType type, const std::vector<std::uint8_t>& payload, Reply& reply,
@@ -24,11 +35,7 @@ Result DeviceClient::call(MsgType type, const std::vector<std::uint8_t>& payload
 Result DeviceClient::hello(HelloReply& out, Status& status) {
   Reply rep;
   const Result r = call(MsgType::hello, {}, rep, retries_);
-  if (r != Result::ok) return r;
-  status = rep.status;
-  if (status != Status::ok) return Result::ok;
-  WireReader rd(rep.body.data(), rep.body.size());
-  return decode(rd, out) ? Result::ok : Result::bad_reply;
+  return decode_reply(r, rep, out, status);
 }
 
 Result DeviceClient::param_info(std::uint16_t index, ParamInfoReply& out, Status& status) {
@@ -37,11 +44,7 @@ Result DeviceClient::param_info(std::uint16_t index, ParamInfoReply& out, Status
       &index);
   Reply rep;
   const Result r = call(MsgType::param_info, payload, rep, retries_);
-  if (r != Result::ok) return r;
-  status = rep.status;
-  if (status != Status::ok) return Result::ok;
-  WireReader rd(rep.body.data(), rep.body.size());
-  return decode(rd, out) ? Result::ok : Result::bad_reply;
+  return decode_reply(r, rep, out, status);
 }
 
 Result DeviceClient::param_info(const std::string& name, ParamInfoReply& out, Status& status) {
@@ -54,11 +57,7 @@ Result DeviceClient::param_info(const std::string& name, ParamInfoReply& out, St
       &name);
   Reply rep;
   const Result r = call(MsgType::param_info, payload, rep, retries_);
-  if (r != Result::ok) return r;
-  status = rep.status;
-  if (status != Status::ok) return Result::ok;
-  WireReader rd(rep.body.data(), rep.body.size());
-  return decode(rd, out) ? Result::ok : Result::bad_reply;
+  return decode_reply(r, rep, out, status);
 }
 
 Result DeviceClient::dictionary(std::vector<ParamInfoReply>& out, Status& status) {
@@ -142,22 +141,14 @@ Result DeviceClient::telemetry_config(const TelemetryConfig& config, TelemetryCo
   payload.resize(w.size());
   Reply rep;
   const Result r = call(MsgType::telemetry_config, payload, rep, retries_);
-  if (r != Result::ok) return r;
-  status = rep.status;
-  if (status != Status::ok) return Result::ok;
-  WireReader rd(rep.body.data(), rep.body.size());
-  return decode(rd, out) ? Result::ok : Result::bad_reply;
+  return decode_reply(r, rep, out, status);
 }
 
 Result DeviceClient::faults(FaultsOp op, FaultReport& out, Status& status) {
   const std::vector<std::uint8_t> payload = {static_cast<std::uint8_t>(op)};
   Reply rep;
   const Result r = call(MsgType::faults, payload, rep, op == FaultsOp::read ? retries_ : 0);
-  if (r != Result::ok) return r;
-  status = rep.status;
-  if (status != Status::ok) return Result::ok;
-  WireReader rd(rep.body.data(), rep.body.size());
-  return decode(rd, out) ? Result::ok : Result::bad_reply;
+  return decode_reply(r, rep, out, status);
 }
 
 Result DeviceClient::learn(LearnOp op, Status& status) {
