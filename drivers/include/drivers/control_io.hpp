@@ -18,6 +18,11 @@ namespace runbot::drivers {
 
 class ControlIo {
  public:
+  // Consecutive ticks without a fresh ADC snapshot after which the bridges go off: the
+  // controller would otherwise drive the motors from angles that no longer move (a stopped
+  // DMA). One repeat is normal jitter between the 1 ms DMA block and the tick.
+  static constexpr std::uint32_t kStaleTicksOff = 3;
+
   ControlIo(AnalogInputs& analog, QuadEncoder& encoder, HBridges& bridges)
       : analog_(analog), encoder_(encoder), bridges_(bridges) {}
 
@@ -29,18 +34,24 @@ class ControlIo {
       for (int j = 0; j < core::kJointCount; ++j) out.joint_adc[j] = s.joint_adc[j];
       for (int f = 0; f < core::kFootCount; ++f) out.piezo_adc[f] = s.piezo_adc[f];
       out.supply_adc = s.supply_adc;
-      if (have_sequence_ && s.sequence == last_sequence_) ++stale_snapshots_;  // ADC/DMA stalled
+      if (have_sequence_ && s.sequence == last_sequence_) {  // ADC/DMA stalled
+        ++stale_snapshots_;
+        ++stale_run_;
+      } else {
+        stale_run_ = 0;
+      }
       last_sequence_ = s.sequence;
       have_sequence_ = true;
     } else {
       ++failed_snapshots_;
+      ++stale_run_;
     }
     out.boom_encoder_count = encoder_.count();
     return ok;
   }
 
   void write(const core::TickOutput& out, const DriverConfig& cfg) {
-    if (outputs_must_be_off(out)) {
+    if (outputs_must_be_off(out) || sensors_stale()) {
       if (bridges_.enabled()) {
         bridges_.all_off();
         ++switch_offs_;
@@ -53,6 +64,7 @@ class ControlIo {
     bridges_.apply(commands);
   }
 
+  bool sensors_stale() const { return stale_run_ >= kStaleTicksOff; }
   std::uint32_t stale_snapshots() const { return stale_snapshots_; }
   std::uint32_t failed_snapshots() const { return failed_snapshots_; }
   std::uint32_t switch_offs() const { return switch_offs_; }
@@ -64,6 +76,7 @@ class ControlIo {
   std::uint32_t last_sequence_ = 0;
   bool have_sequence_ = false;
   std::uint32_t stale_snapshots_ = 0;
+  std::uint32_t stale_run_ = 0;  // consecutive ticks without a fresh snapshot
   std::uint32_t failed_snapshots_ = 0;
   std::uint32_t switch_offs_ = 0;
 };

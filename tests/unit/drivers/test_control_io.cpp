@@ -69,3 +69,36 @@ TEST_CASE("control io: a stalled ADC (same sequence every tick) is counted as st
   for (int i = 0; i < 5; ++i) io.read(s);
   CHECK_EQ(io.stale_snapshots(), 4u);
 }
+
+TEST_CASE("control io: a stalled ADC switches the bridges off until snapshots move again") {
+  fake::FakeAnalogInputs analog;
+  StalledAdc stalled;
+  fake::FakeQuadEncoder enc;
+  fake::FakeHBridges bridges;
+  const DriverConfig cfg = make_driver_config(core::ParamSet{});
+  core::TickOutput out{};
+  out.armed = true;
+  out.supply_v = 12 << 16;
+  out.joint_voltage_mv[0] = 3000;
+  core::SensorSample s{};
+  {
+    ControlIo io(stalled, enc, bridges);
+    io.read(s);  // first snapshot: fresh
+    io.write(out, cfg);
+    CHECK(bridges.enabled());
+    for (std::uint32_t i = 1; i < ControlIo::kStaleTicksOff; ++i) {
+      io.read(s);  // the same block again: tolerated a little
+      io.write(out, cfg);
+      CHECK(bridges.enabled());
+    }
+    io.read(s);
+    CHECK(io.sensors_stale());
+    io.write(out, cfg);
+    CHECK(!bridges.enabled());
+  }
+  ControlIo io(analog, enc, bridges);  // a moving sequence: back on when armed
+  io.read(s);
+  CHECK(!io.sensors_stale());
+  io.write(out, cfg);
+  CHECK(bridges.enabled());
+}
