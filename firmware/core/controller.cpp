@@ -227,40 +227,50 @@ void Controller::run_network(const q16_t* inputs) {
   }
 }
 
+// safety: keep the request for telemetry, command it within +-limit (a zero limit clamps to 0)
+inline void Controller::limit_output(int joint, std::int32_t mv, std::int32_t limit) {
+  out_.joint_voltage_request_mv[joint] = mv;
+  out_.joint_voltage_mv[joint] = mv > limit ? limit : (mv < -limit ? -limit : mv);
+}
+
 void Controller::actuate() {
   const ControllerConfig& c = config_;
   const bool zero = !armed_ || (out_.fault_bits & kFaultsThatZeroOutputs) != 0;
+  // One loop per actuation (not a branch per joint): the direct loop is on the 1000
+  // instruction budget and stays free of the muscle law's registers.
+  if (c.actuation == Actuation::direct) {
+    for (int j = 0; j < kJointCount; ++j) {
+      const JointActuation& a = c.joints[j];
+      // eq.3.5: V = M G (S_E u_E + S_F u_F); the gains carry M, G, the signs and 1000 mV/V
+      // in Q8 (|gain| <= 3 * 3.45 * 1.5 V: the sum stays far inside 64 bits and the mV in 32)
+      const std::int32_t mv = static_cast<std::int32_t>(
+          (static_cast<std::int64_t>(a.gain_e_mv_q8) * out_.neuron[kSlotEM + j] +
+           static_cast<std::int64_t>(a.gain_f_mv_q8) * out_.neuron[kSlotFM + j] + (1 << 23)) >> 24);
+      limit_output(j, mv, zero ? 0 : a.limit_mv);
+    }
+    return;
+  }
   for (int j = 0; j < kJointCount; ++j) {
     const JointActuation& a = c.joints[j];
     const q16_t u_e = out_.neuron[kSlotEM + j];
     const q16_t u_f = out_.neuron[kSlotFM + j];
-    std::int32_t mv;
-    if (c.actuation == Actuation::direct) {
-      // eq.3.5: V = M G (S_E u_E + S_F u_F); the gains carry M, G, the signs and 1000 mV/V
-      // in Q8 (|gain| <= 3 * 3.45 * 1.5 V: the sum stays far inside 64 bits and the mV in 32)
-      mv = static_cast<std::int32_t>((static_cast<std::int64_t>(a.gain_e_mv_q8) * u_e +
-                                      static_cast<std::int64_t>(a.gain_f_mv_q8) * u_f + (1 << 23)) >> 24);
-    } else {
-      // eqs.4.3, 4.4: K = beta (M_E + M_F + gamma), L = alpha (M_E - M_F)/K + L0, so
-      // K (L - phi) = alpha (M_E - M_F) + K (L0 - phi): no division.
-      const q16_t stiffness = q16_mul(a.beta, u_e + u_f + a.gamma);
-      const q16_t spring = q16_add_sat(q16_mul(a.alpha, u_e - u_f),
-                                       q16_mul(stiffness, q16_sub_sat(a.l0_deg, out_.joint_angle_deg[j])));
-      // eq.4.12 with the restoring sign: V = Ra/(n k2) K (L - phi) - (Ra(delta-kf)/(n k2) - n k3) dphi/dt
-      const q16_t damping = shift_round_sat(
-          static_cast<std::int64_t>(a.kd_q24) * out_.joint_velocity_dps_q8[j], 16);
-      q16_t volts = q16_sub_sat(q16_mul(a.ks, spring), damping);
-      // the muscle law is unbounded in principle: keep the request within +-250 V so the
-      // conversion stays in 32 bits (any limit is far below); then the motor's polarity
-      constexpr q16_t kMaxRequest = 250 << 16;
-      if (volts > kMaxRequest) volts = kMaxRequest;
-      if (volts < -kMaxRequest) volts = -kMaxRequest;
-      if (a.polarity < 0) volts = -volts;
-      mv = (volts * 125 + (1 << 12)) >> 13;  // V (Q16.16) -> mV: v * 1000 / 65536, rounded
-    }
-    out_.joint_voltage_request_mv[j] = mv;
-    const std::int32_t limit = zero ? 0 : a.limit_mv;  // safety: a zero limit clamps to 0
-    out_.joint_voltage_mv[j] = mv > limit ? limit : (mv < -limit ? -limit : mv);
+    // eqs.4.3, 4.4: K = beta (M_E + M_F + gamma), L = alpha (M_E - M_F)/K + L0, so
+    // K (L - phi) = alpha (M_E - M_F) + K (L0 - phi): no division.
+    const q16_t stiffness = q16_mul(a.beta, u_e + u_f + a.gamma);
+    const q16_t spring = q16_add_sat(q16_mul(a.alpha, u_e - u_f),
+                                     q16_mul(stiffness, q16_sub_sat(a.l0_deg, out_.joint_angle_deg[j])));
+    // eq.4.12 with the restoring sign: V = Ra/(n k2) K (L - phi) - (Ra(delta-kf)/(n k2) - n k3) dphi/dt
+    const q16_t damping = shift_round_sat(
+        static_cast<std::int64_t>(a.kd_q24) * out_.joint_velocity_dps_q8[j], 16);
+    q16_t volts = q16_sub_sat(q16_mul(a.ks, spring), damping);
+    // the muscle law is unbounded in principle: keep the request within +-250 V so the
+    // conversion stays in 32 bits (any limit is far below); then the motor's polarity
+    constexpr q16_t kMaxRequest = 250 << 16;
+    if (volts > kMaxRequest) volts = kMaxRequest;
+    if (volts < -kMaxRequest) volts = -kMaxRequest;
+    if (a.polarity < 0) volts = -volts;
+    const std::int32_t mv = (volts * 125 + (1 << 12)) >> 13;  // V (Q16.16) -> mV: v * 1000 / 65536, rounded
+    limit_output(j, mv, zero ? 0 : a.limit_mv);
   }
 }
 

@@ -61,6 +61,7 @@ class Controller {
   void calibrate(const SensorSample& sample, q16_t* inputs);
   void run_network(const q16_t* inputs);
   void actuate();
+  void limit_output(int joint, std::int32_t mv, std::int32_t limit);
 
   ControllerConfig config_;
   TickOutput out_;
