@@ -127,7 +127,10 @@ ControllerConfig compile_config(const ParamSet& p) {
   c.piezo_gain_q24[0] = double_to_fixed(value(p, ParamId::cal_piezo_left_gain_v_per_count), 24);
   c.piezo_gain_q24[1] = double_to_fixed(value(p, ParamId::cal_piezo_right_gain_v_per_count), 24);
   c.supply_gain_q24 = double_to_fixed(value(p, ParamId::cal_supply_gain_v_per_count), 24);
-  c.rail_margin_counts = static_cast<std::uint16_t>(p.get(ParamId::cal_rail_margin_counts));
+  const auto rail_margin = static_cast<std::int32_t>(p.get(ParamId::cal_rail_margin_counts));
+  c.rail_valid_first = rail_margin + 1;
+  c.rail_valid_span = static_cast<std::uint32_t>(4095 - 2 * rail_margin - 1);
+  c.rail_high = 4095 - rail_margin;
   c.piezo_stuck_ticks = static_cast<std::uint32_t>(p.get(ParamId::safety_piezo_stuck_ticks));
   c.supply_undervoltage_v = to_q16(value(p, ParamId::safety_supply_undervoltage_v));
 

@@ -6,7 +6,6 @@
 namespace runbot::core {
 
 namespace {
-constexpr std::int32_t kAdcMax = 4095;
 constexpr std::int32_t kBoomMaxCountsPerTick = kBoomMaxCountsPerTickConfig;
 
 // First-order low-pass step in Q8.24 gain: y += k (x - y), rounded. With 0 < k <= 1 the
@@ -104,14 +103,13 @@ void Controller::set_armed(bool armed) {
 void Controller::calibrate(const SensorSample& sample, q16_t* inputs) {
   const ControllerConfig& c = config_;
   std::uint32_t faults = c.config_fault_bits;
-  const std::int32_t lo_rail = c.rail_margin_counts;
-  const std::int32_t hi_rail = kAdcMax - static_cast<std::int32_t>(c.rail_margin_counts);
-
-  // lo_rail < raw < hi_rail in one unsigned compare
-  const auto valid_span = static_cast<std::uint32_t>(hi_rail - lo_rail - 1);
+  // margin < raw < 4095 - margin in one unsigned compare (constants from compile_config)
+  const std::int32_t valid_first = c.rail_valid_first;
+  const std::uint32_t valid_span = c.rail_valid_span;
+  const std::int32_t hi_rail = c.rail_high;
   for (int j = 0; j < kJointCount; ++j) {
     const std::int32_t raw = sample.joint_adc[j];
-    if (static_cast<std::uint32_t>(raw - lo_rail - 1) >= valid_span) {
+    if (static_cast<std::uint32_t>(raw - valid_first) >= valid_span) {
       faults |= pot_rail_fault_bit(j);  // not an angle: keep the last good one
     } else {
       // direction folded into the gain's sign and the offset by compile_config
@@ -181,10 +179,16 @@ void run_leaky(const ControllerConfig& c, q16_t* neuron, q16_t* membrane) {
   const SynapseConfig* syn = c.synapses;
   q16_t* u_out = neuron + c.leaky_first_slot;
   q16_t* y_state = membrane + c.leaky_first_slot;
-  for (const LeakyNeuronConfig* end = n + c.leaky_count; n != end; ++n, ++u_out, ++y_state) {
+  // The loops below copy-and-advance (`cur = *p++`, `*out++ = ...`) rather than index or
+  // `++p` in the for header: GCC then uses post-indexed loads/stores and a tighter loop
+  // tail (measured on Cortex-M4: 962 -> 876 instructions per RunBot direct tick with the
+  // sensor loop in run_network written the same way).
+  for (const LeakyNeuronConfig* const end = n + c.leaky_count; n != end;) {
+    const LeakyNeuronConfig& cur = *n++;
     std::int64_t sum = 0;
-    for (const SynapseConfig* syn_end = syn + n->synapse_count; syn != syn_end; ++syn) {
-      sum += static_cast<std::int64_t>(syn->weight) * neuron[syn->source];
+    for (const SynapseConfig* syn_end = syn + cur.synapse_count; syn != syn_end;) {
+      const SynapseConfig& s = *syn++;
+      sum += static_cast<std::int64_t>(s.weight) * neuron[s.source];
     }
     const auto drive = static_cast<q16_t>(sum >> 16);
     q16_t y = *y_state;
@@ -192,13 +196,13 @@ void run_leaky(const ControllerConfig& c, q16_t* neuron, q16_t* membrane) {
     // Q16.16 (one SMMUL); |2 (drive - y)| < 2^31 by the bounds above. Both shifts truncate
     // (no rounding constants: they cost registers in this loop); y then settles within
     // 1/k LSB (~1.5e-4 at 1 kHz, tau 10 ms) of its input, far below any voltage that matters.
-    y += static_cast<q16_t>((static_cast<std::int64_t>(n->k_q31) * (2 * (drive - y))) >> 32);
-    *y_state = y;
+    y += static_cast<q16_t>((static_cast<std::int64_t>(cur.k_q31) * (2 * (drive - y))) >> 32);
+    *y_state++ = y;
     if (kRelative) {
-      const q16_t u = logistic_q16(y - n->theta) - n->u_rest;  // u_rest is 0 for inter-neurons
-      *u_out = u > 0 ? u : 0;
+      const q16_t u = logistic_q16(y - cur.theta) - cur.u_rest;  // u_rest is 0 for inter-neurons
+      *u_out++ = u > 0 ? u : 0;
     } else {
-      *u_out = logistic_q16(y - n->theta);
+      *u_out++ = logistic_q16(y - cur.theta);
     }
   }
 }
@@ -214,9 +218,10 @@ void Controller::run_network(const q16_t* inputs) {
   // (bounded, see the static_asserts above; the >> 16 truncates: < 1 LSB of the argument)
   const SensorNeuronConfig* s = c.sensors;
   q16_t* rho = neuron;  // sensor neuron i -> slot i
-  for (const SensorNeuronConfig* end = s + c.sensor_count; s != end; ++s) {
-    const std::int32_t distance = inputs[s->input] - s->theta;
-    const auto argument = static_cast<q16_t>((static_cast<std::int64_t>(s->alpha_signed) * distance) >> 16);
+  for (const SensorNeuronConfig* const end = s + c.sensor_count; s != end;) {  // see run_leaky
+    const SensorNeuronConfig& cur = *s++;
+    const std::int32_t distance = inputs[cur.input] - cur.theta;
+    const auto argument = static_cast<q16_t>((static_cast<std::int64_t>(cur.alpha_signed) * distance) >> 16);
     *rho++ = logistic_q16(argument);
   }
 

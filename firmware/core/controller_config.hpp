@@ -77,7 +77,11 @@ struct ControllerConfig {
   q16_t piezo_offset_v[kFootCount];
   std::int32_t piezo_gain_q24[kFootCount];  // V per count, Q8.24
   std::int32_t supply_gain_q24;             // V per count, Q8.24
-  std::uint16_t rail_margin_counts;
+  // pot/piezo rails from cal.rail_margin_counts (m), precomputed for the tick: a reading is
+  // valid when m < raw < 4095 - m, i.e. (unsigned)(raw - (m + 1)) < 4095 - 2 m - 1
+  std::int32_t rail_valid_first;    // m + 1
+  std::uint32_t rail_valid_span;    // 4095 - 2 m - 1
+  std::int32_t rail_high;           // 4095 - m: a piezo at or above it is at the top rail
   std::uint32_t piezo_stuck_ticks;
   q16_t supply_undervoltage_v;  // 0 = check disabled
 

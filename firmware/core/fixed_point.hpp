@@ -15,7 +15,11 @@ inline constexpr int kQ16FracBits = 16;
 inline constexpr q16_t kQ16One = 1 << kQ16FracBits;
 
 constexpr std::int32_t saturate_i32(std::int64_t v) {
-  return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
+  // "fits" tested as: the low word, sign-extended, gives v back. On Cortex-M4 that is one
+  // compare of the high word with (low >> 31) instead of two 64-bit compares.
+  const auto low = static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::uint64_t>(v)));
+  if (low == v) return low;
+  return v < 0 ? INT32_MIN : INT32_MAX;
 }
 
 // Round-to-nearest arithmetic shift right of an int64 (shift >= 1), saturated to int32.

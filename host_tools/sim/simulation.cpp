@@ -70,8 +70,8 @@ PlantState initial_state(const PlantParams& p, const Terrain& terrain, double sp
 Simulation::Simulation(const SimConfig& config, std::unique_ptr<ControllerPort> controller)
     : config_(config),
       plant_(std::make_unique<Plant>(config.plant, config.terrain, config.integrator)),
-      controller_(std::move(controller)),
-      rng_state_(config.noise_seed) {
+      controller_(std::move(controller)) {
+  loop_.rng_state = config_.noise_seed;
   plant_->set_state(initial_state(config_.plant, config_.terrain, config_.initial_speed_mps));
   if (controller_) controller_->reset();
   if (config_.record_every_ticks > 0) {
@@ -81,8 +81,8 @@ Simulation::Simulation(const SimConfig& config, std::unique_ptr<ControllerPort> 
   start_wall_s_ = wall_now_s();
   // the contact state at t = 0 is the initial one, not a landing
   for (std::size_t f = 0; f < 2; ++f) {
-    was_touching_[f] = plant_->contacts().touching[f];
-    if (was_touching_[f]) last_touch_s_[f] = 0.0;
+    loop_.was_touching[f] = plant_->contacts().touching[f];
+    if (loop_.was_touching[f]) loop_.last_touch_s[f] = 0.0;
   }
 }
 
@@ -93,13 +93,13 @@ double Simulation::time_s() const { return plant_->state().t_s; }
 
 void Simulation::set_state(const PlantState& state) {
   plant_->set_state(state);
-  fell_ = false;
-  fall_time_s_ = -1.0;
-  fall_reason_.clear();
+  loop_.fell = false;
+  loop_.fall_time_s = -1.0;
+  loop_.fall_reason.clear();
   for (std::size_t f = 0; f < 2; ++f) {
-    was_touching_[f] = plant_->contacts().touching[f];
-    last_touch_s_[f] = was_touching_[f] ? state.t_s : -1.0;
-    knee_at_stop_[f] = plant_->contacts().knee_at_stop[f];
+    loop_.was_touching[f] = plant_->contacts().touching[f];
+    loop_.last_touch_s[f] = loop_.was_touching[f] ? state.t_s : -1.0;
+    loop_.knee_at_stop[f] = plant_->contacts().knee_at_stop[f];
   }
 }
 
@@ -109,43 +109,15 @@ std::unique_ptr<SimSnapshot> Simulation::snapshot() const {
   if (!c) return nullptr;
   auto snap = std::make_unique<SimSnapshot>();
   snap->plant = plant_->state();
-  snap->event_state = event_state_;
   snap->controller = std::move(c);
-  snap->held = held_;
-  snap->rng_state = rng_state_;
-  snap->tick_count = tick_count_;
-  snap->next_change = next_change_;
-  snap->fell = fell_;
-  snap->fall_time_s = fall_time_s_;
-  snap->fall_reason = fall_reason_;
-  snap->heel_strikes = heel_strikes_;
-  snap->refused_param_changes = refused_changes_;
-  snap->was_touching = was_touching_;
-  snap->last_touch_s = last_touch_s_;
-  snap->knee_at_stop = knee_at_stop_;
-  snap->x_at_2s_m = x_at_2s_m_;
-  snap->have_x_at_2s = have_x_at_2s_;
+  snap->loop = loop_;
   return snap;
 }
 
 void Simulation::restore(const SimSnapshot& snap) {
   plant_->set_state(snap.plant);
-  event_state_ = snap.event_state;
   if (snap.controller) controller_ = snap.controller->clone();
-  held_ = snap.held;
-  rng_state_ = snap.rng_state;
-  tick_count_ = snap.tick_count;
-  next_change_ = snap.next_change;
-  fell_ = snap.fell;
-  fall_time_s_ = snap.fall_time_s;
-  fall_reason_ = snap.fall_reason;
-  heel_strikes_ = snap.heel_strikes;
-  refused_changes_ = snap.refused_param_changes;
-  was_touching_ = snap.was_touching;
-  last_touch_s_ = snap.last_touch_s;
-  knee_at_stop_ = snap.knee_at_stop;
-  x_at_2s_m_ = snap.x_at_2s_m;
-  have_x_at_2s_ = snap.have_x_at_2s;
+  loop_ = snap.loop;
 }
 
 bool Simulation::set_param(core::ParamId id, float value) {
@@ -164,11 +136,12 @@ bool Simulation::step_tick() {
   last_events_.clear();
   const double t = time_s();
   if (t >= config_.duration_s - 1e-12) return false;
-  if (fell_ && config_.stop_on_fall) return false;
+  if (loop_.fell && config_.stop_on_fall) return false;
 
-  while (next_change_ < config_.schedule.size() && config_.schedule[next_change_].t_s <= t + 1e-12) {
-    const ParamChange& c = config_.schedule[next_change_++];
-    if (!set_param(c.id, c.value)) ++refused_changes_;
+  while (loop_.next_change < config_.schedule.size() &&
+         config_.schedule[loop_.next_change].t_s <= t + 1e-12) {
+    const ParamChange& c = config_.schedule[loop_.next_change++];
+    if (!set_param(c.id, c.value)) ++loop_.refused_param_changes;
   }
 
   // the board samples, the controller ticks, the voltages are held for the whole tick
@@ -178,15 +151,15 @@ bool Simulation::step_tick() {
   truth.hip_x_m = plant_->state().q[kBaseX];
   // a fresh stream per tick from an LCG over the seed: reproducible, and a restored state
   // does not depend on how many numbers earlier ticks drew
-  rng_state_ = rng_state_ * 6364136223846793005ull + 1442695040888963407ull;
-  NoiseSource noise(rng_state_);
+  loop_.rng_state = loop_.rng_state * 6364136223846793005ull + 1442695040888963407ull;
+  NoiseSource noise(loop_.rng_state);
   const SensorReading reading =
       read_sensors(config_.plant, config_.params, truth, config_.sensor_noise ? &noise : nullptr);
-  if (controller_) controller_->tick(reading.sample, held_);
+  if (controller_) controller_->tick(reading.sample, loop_.held);
   last_.piezo_v = reading.piezo_v;
 
   PlantInputs in;
-  in.voltage_v = held_.voltage_v;
+  in.voltage_v = loop_.held.voltage_v;
   for (const Push& p : config_.pushes)
     if (t + 1e-12 >= p.t_s && t < p.t_s + p.duration_s) in.trunk_force_x_n += p.force_x_n;
 
@@ -196,17 +169,17 @@ bool Simulation::step_tick() {
     plant_->step(dt, in);
     detect_events();
   }
-  ++tick_count_;
+  ++loop_.tick_count;
   check_fall();
 
-  if (!have_x_at_2s_ && time_s() >= 2.0) {
-    x_at_2s_m_ = plant_->state().q[kBaseX];
-    have_x_at_2s_ = true;
+  if (!loop_.have_x_at_2s && time_s() >= 2.0) {
+    loop_.x_at_2s_m = plant_->state().q[kBaseX];
+    loop_.have_x_at_2s = true;
   }
   // last_record() is always the latest tick; the trace keeps every record_every_ticks-th
-  const bool keep = config_.record_every_ticks > 0 && tick_count_ % config_.record_every_ticks == 0;
-  record_tick(held_, keep);
-  return !(fell_ && config_.stop_on_fall) && time_s() < config_.duration_s - 1e-12;
+  const bool keep = config_.record_every_ticks > 0 && loop_.tick_count % config_.record_every_ticks == 0;
+  record_tick(loop_.held, keep);
+  return !(loop_.fell && config_.stop_on_fall) && time_s() < config_.duration_s - 1e-12;
 }
 
 void Simulation::run() {
@@ -230,34 +203,35 @@ void Simulation::detect_events() {
   const double t = time_s();
   for (std::size_t f = 0; f < 2; ++f) {
     const bool touching = c.touching[f];
-    if (touching && !was_touching_[f]) {
-      if (last_touch_s_[f] < 0.0 || t - last_touch_s_[f] > kHeelStrikeDebounceS) {
+    if (touching && !loop_.was_touching[f]) {
+      if (loop_.last_touch_s[f] < 0.0 || t - loop_.last_touch_s[f] > kHeelStrikeDebounceS) {
         const Event e{EventKind::heel_strike, t, static_cast<int>(f), "foot touched the ground"};
-        event_state_ = plant_->state();
+        loop_.event_state = plant_->state();
         last_events_.push_back(e);
         trace_.events.push_back(e);
-        ++heel_strikes_;
+        ++loop_.heel_strikes;
       }
     }
-    if (touching) last_touch_s_[f] = t;
-    was_touching_[f] = touching;
+    if (touching) loop_.last_touch_s[f] = t;
+    loop_.was_touching[f] = touching;
     // a knee strike re-arms only after the knee has bent kKneeRearmRad away from the stop, so
     // a straight stance knee resting on its stop is not a stream of strikes
-    if (c.knee_at_stop[f] && !knee_at_stop_[f]) {
+    if (c.knee_at_stop[f] && !loop_.knee_at_stop[f]) {
       const Event e{EventKind::knee_strike, t, static_cast<int>(f), "knee reached its stop"};
-      event_state_ = plant_->state();
+      loop_.event_state = plant_->state();
       last_events_.push_back(e);
       trace_.events.push_back(e);
-      knee_at_stop_[f] = true;
-    } else if (knee_at_stop_[f]) {
+      loop_.knee_at_stop[f] = true;
+    } else if (loop_.knee_at_stop[f]) {
       const double knee = plant_->state().q[static_cast<std::size_t>(joint_dof(2 * static_cast<int>(f) + 1))];
-      if (knee < (config_.plant.knee_stop_deg - 180.0) * kPi / 180.0 - kKneeRearmRad) knee_at_stop_[f] = false;
+      if (knee < (config_.plant.knee_stop_deg - 180.0) * kPi / 180.0 - kKneeRearmRad)
+        loop_.knee_at_stop[f] = false;
     }
   }
 }
 
 void Simulation::check_fall() {
-  if (fell_) return;
+  if (loop_.fell) return;
   const PlantState& s = plant_->state();
   const Kinematics& k = plant_->kinematics();
   const PlantParams& p = config_.plant;
@@ -279,11 +253,11 @@ void Simulation::check_fall() {
   }
   if (!why && !std::isfinite(s.q[kBaseX] + s.q[kBaseY] + s.qd[kBaseX])) why = "simulation diverged";
   if (why) {
-    fell_ = true;
-    fall_time_s_ = time_s();
-    fall_reason_ = why;
-    const Event e{EventKind::fall, fall_time_s_, -1, why};
-    event_state_ = plant_->state();
+    loop_.fell = true;
+    loop_.fall_time_s = time_s();
+    loop_.fall_reason = why;
+    const Event e{EventKind::fall, loop_.fall_time_s, -1, why};
+    loop_.event_state = plant_->state();
     last_events_.push_back(e);
     trace_.events.push_back(e);
   }
@@ -334,15 +308,15 @@ SimResult Simulation::result() const {
 
 SimResult Simulation::summary() const {
   SimResult res;
-  res.fell = fell_;
-  res.fall_time_s = fall_time_s_;
-  res.fall_reason = fall_reason_;
+  res.fell = loop_.fell;
+  res.fall_time_s = loop_.fall_time_s;
+  res.fall_reason = loop_.fall_reason;
   res.sim_seconds = time_s();
   res.wall_seconds = wall_now_s() - start_wall_s_;
-  res.heel_strikes = heel_strikes_;
-  res.refused_param_changes = refused_changes_;
-  if (have_x_at_2s_ && time_s() > 2.5)
-    res.mean_speed_mps = (plant_->state().q[kBaseX] - x_at_2s_m_) / (time_s() - 2.0);
+  res.heel_strikes = loop_.heel_strikes;
+  res.refused_param_changes = loop_.refused_param_changes;
+  if (loop_.have_x_at_2s && time_s() > 2.5)
+    res.mean_speed_mps = (plant_->state().q[kBaseX] - loop_.x_at_2s_m) / (time_s() - 2.0);
   else if (time_s() > 0.0)
     res.mean_speed_mps = plant_->state().q[kBaseX] / time_s();
   return res;

@@ -92,6 +92,28 @@ class ControllerPort {
   virtual std::unique_ptr<ControllerPort> clone() const { return nullptr; }
 };
 
+// The loop state of a Simulation: everything snapshot()/restore() carry besides the plant
+// state and the controller (held voltages, noise stream, schedule position, event detectors,
+// fall status and the run's tallies). Simulation keeps it as one member and SimSnapshot
+// copies it whole, so a field added here is snapshotted without further code.
+struct LoopState {
+  PlantState event_state;                  // plant state at the last event (state_at_last_event)
+  ControllerOutput held{};                 // the controller output held over the tick
+  std::uint64_t rng_state = 1;             // sensor noise LCG (SimConfig::noise_seed at start)
+  long tick_count = 0;
+  std::size_t next_change = 0;             // next SimConfig::schedule entry to apply
+  bool fell = false;
+  double fall_time_s = -1.0;
+  std::string fall_reason;
+  int heel_strikes = 0;
+  int refused_param_changes = 0;
+  std::array<bool, 2> was_touching{};      // per foot, for the heel-strike detector
+  std::array<double, 2> last_touch_s{{-1.0, -1.0}};
+  std::array<bool, 2> knee_at_stop{};      // per knee, for the knee-strike detector
+  double x_at_2s_m = 0.0;                  // hip x at t = 2 s, for SimResult::mean_speed_mps
+  bool have_x_at_2s = false;
+};
+
 struct SimSnapshot;  // everything needed to continue a run exactly (see Simulation::snapshot)
 
 std::unique_ptr<ControllerPort> make_controller(ControllerKind kind, const core::ParamSet& params);
@@ -130,7 +152,7 @@ class Simulation {
   // until max_s more seconds have passed / the run ends. True if the event happened; then
   // state_at_last_event() is the plant state at the integration step that detected it.
   bool run_until(EventKind kind, int side = -1, double max_s = 5.0);
-  const PlantState& state_at_last_event() const { return event_state_; }
+  const PlantState& state_at_last_event() const { return loop_.event_state; }
 
   const PlantState& state() const;
   // Starts from another plant state (Poincare maps): the controller keeps its neuron state,
@@ -149,16 +171,16 @@ class Simulation {
   Trace take_trace();
   const TickRecord& last_record() const { return last_; }  // the latest tick, recorded or not
   double time_s() const;
-  bool fell() const { return fell_; }
-  double fall_time_s() const { return fall_time_s_; }
-  const std::string& fall_reason() const { return fall_reason_; }
-  int heel_strikes() const { return heel_strikes_; }
+  bool fell() const { return loop_.fell; }
+  double fall_time_s() const { return loop_.fall_time_s; }
+  const std::string& fall_reason() const { return loop_.fall_reason; }
+  int heel_strikes() const { return loop_.heel_strikes; }
   // Events found during the last step_tick() (also appended to trace().events).
   const std::vector<Event>& last_events() const { return last_events_; }
 
   SimResult result() const;  // copies the trace
   SimResult take_result();   // moves the trace out (the simulation keeps an empty one)
-  int refused_param_changes() const { return refused_changes_; }
+  int refused_param_changes() const { return loop_.refused_param_changes; }
 
  private:
   void record_tick(const ControllerOutput& out, bool keep);
@@ -171,43 +193,15 @@ class Simulation {
   std::unique_ptr<ControllerPort> controller_;
   Trace trace_;
   TickRecord last_;
-  std::vector<Event> last_events_;
-  PlantState event_state_;
-  ControllerOutput held_{};
-  std::uint64_t rng_state_ = 1;
-  long tick_count_ = 0;
-  std::size_t next_change_ = 0;
-  bool fell_ = false;
-  double fall_time_s_ = -1.0;
-  std::string fall_reason_;
-  int heel_strikes_ = 0;
-  int refused_changes_ = 0;
-  std::array<bool, 2> was_touching_{};
-  std::array<double, 2> last_touch_s_{{-1.0, -1.0}};
-  std::array<bool, 2> knee_at_stop_{};
-  double x_at_2s_m_ = 0.0;
-  bool have_x_at_2s_ = false;
+  std::vector<Event> last_events_;  // cleared by every step_tick(), not snapshotted
+  LoopState loop_;                  // what a snapshot carries besides plant and controller
   double start_wall_s_ = 0.0;
 };
 
 struct SimSnapshot {
   PlantState plant;
-  PlantState event_state;
   std::unique_ptr<ControllerPort> controller;
-  ControllerOutput held{};
-  std::uint64_t rng_state = 1;
-  long tick_count = 0;
-  std::size_t next_change = 0;
-  bool fell = false;
-  double fall_time_s = -1.0;
-  std::string fall_reason;
-  int heel_strikes = 0;
-  int refused_param_changes = 0;
-  std::array<bool, 2> was_touching{};
-  std::array<double, 2> last_touch_s{};
-  std::array<bool, 2> knee_at_stop{};
-  double x_at_2s_m = 0.0;
-  bool have_x_at_2s = false;
+  LoopState loop;
 };
 
 SimResult run_simulation(const SimConfig& config);
