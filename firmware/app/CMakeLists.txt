@@ -11,6 +11,7 @@ add_executable(runbot-firmware
 target_include_directories(runbot-firmware PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${RUNBOT_VERSION_HEADER_DIR})
 target_link_libraries(runbot-firmware PRIVATE runbot_core runbot_protocol runbot_drivers_board)
 runbot_firmware_rules(runbot-firmware)
+add_dependencies(runbot-firmware runbot_build_info)  # the banner carries the git revision
 runbot_firmware_image(runbot-firmware)
 
 # Flash a real board through an ST-LINK (writes only loaded sections: the parameter store
