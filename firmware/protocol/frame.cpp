@@ -117,13 +117,8 @@ bool FrameDecoder::finish() {
       good = true;
     }
   }
-  if (!good) stats_.bytes_dropped += static_cast<std::uint32_t>(wire_bytes_);
-  len_ = 0;
-  wire_bytes_ = 0;
-  code_ = 0;
-  left_ = 0;
-  bad_ = false;
-  bad_reason_ = nullptr;
+  if (good) wire_bytes_ = 0;  // a good frame's bytes are not dropped ones
+  reset();                    // counts what is left as dropped, starts the next frame
   return good;
 }
 

@@ -85,47 +85,6 @@ void forward_kinematics(const PlantParams& p, const VecQ& q, Kinematics& k) {
   }
 }
 
-void mass_matrix_H(const PlantParams& p, const Kinematics& k, MatH& H) {
-  for (auto& row : H) row.fill(0.0);
-  for (int b = 0; b < kBodyCount; ++b) {
-    const double m = body_mass_kg(p, b);
-    const double I = body_inertia(p, b);
-    const Chain ch = chain_of(k, b);
-    const Vec2 P = k.com[static_cast<std::size_t>(b)];
-    // columns of the COM Jacobian that are not zero: base x, base y, the chain's rotations
-    int idx[5];
-    Vec2 J[5];
-    idx[0] = kBaseX;
-    J[0] = {1.0, 0.0};
-    idx[1] = kBaseY;
-    J[1] = {0.0, 1.0};
-    for (int i = 0; i < ch.count; ++i) {
-      idx[2 + i] = ch.dof[i];
-      J[2 + i] = perp(P - ch.pivot[i]);
-    }
-    const int n = 2 + ch.count;
-    for (int i = 0; i < n; ++i) {
-      const auto ui = static_cast<std::size_t>(idx[i]);
-      for (int j = i; j < n; ++j) {
-        // rotation columns (i, j >= 2) also carry the body's own inertia: its angular
-        // velocity is the sum of the chain's rates
-        const double w = (i >= 2) ? I : 0.0;
-        const double h = m * dot(J[i], J[j]) + w;
-        const auto uj = static_cast<std::size_t>(idx[j]);
-        H[ui][uj] += h;
-        if (ui != uj) H[uj][ui] += h;
-      }
-    }
-  }
-  {
-    for (int joint = 0; joint < 4; ++joint) {
-      const MotorParams& mp = (joint % 2 == 0) ? p.hip_motor : p.knee_motor;
-      const auto d = static_cast<std::size_t>(joint_dof(joint));
-      H[d][d] += mp.rotor_inertia_kgm2;
-    }
-  }
-}
-
 namespace {
 // qdd = 0 acceleration of body b's COM: -w^2 r along each segment of its chain
 Vec2 com_bias_acceleration(const Kinematics& k, int b, const VecQ& qd) {
@@ -180,31 +139,11 @@ void mass_matrix_and_bias(const PlantParams& p, const Kinematics& k, const VecQ&
   }
 }
 
-void bias_forces_C(const PlantParams& p, const Kinematics& k, const VecQ& qd, VecQ& C) {
-  C.fill(0.0);
-  const double w_trunk = qd[kTrunk];
-  for (int b = 0; b < kBodyCount; ++b) {
-    const auto bi = static_cast<std::size_t>(b);
-    const double m = body_mass_kg(p, b);
-    Vec2 a0;  // COM acceleration with qdd = 0: -w^2 r along each segment of the chain
-    if (b == kTrunkBody) {
-      a0 = -(w_trunk * w_trunk) * (k.com[0] - k.hip);
-    } else {
-      const int leg = (b - 1) / 2;
-      const auto li = static_cast<std::size_t>(leg);
-      const double w_thigh = w_trunk + qd[static_cast<std::size_t>(joint_dof(2 * leg))];
-      if (b == thigh_body(leg)) {
-        a0 = -(w_thigh * w_thigh) * (k.com[bi] - k.hip);
-      } else {
-        const double w_shank = w_thigh + qd[static_cast<std::size_t>(joint_dof(2 * leg + 1))];
-        a0 = -(w_thigh * w_thigh) * (k.knee[li] - k.hip) -
-             (w_shank * w_shank) * (k.com[bi] - k.knee[li]);
-      }
-    }
-    // inverse dynamics at qdd = 0: the force each COM needs is m (a0 - g)
-    const Vec2 F = m * (a0 + Vec2{0.0, p.gravity_mps2});
-    add_point_force(k, b, k.com[bi], F, C);
-  }
+void mass_matrix_H(const PlantParams& p, const Kinematics& k, MatH& H) {
+  // The same per-body sums as the plant's inner loop; the bias force is not needed here.
+  const VecQ at_rest{};
+  VecQ unused_C;
+  mass_matrix_and_bias(p, k, at_rest, H, unused_C);
 }
 
 void add_point_force(const Kinematics& k, int body, Vec2 P, Vec2 F, VecQ& tau) {

@@ -55,10 +55,8 @@ void forward_kinematics(const PlantParams& p, const VecQ& q, Kinematics& k);
 // H(q), including the reflected rotor inertias on the joint diagonal (eq. 4.10).
 void mass_matrix_H(const PlantParams& p, const Kinematics& k, MatH& H);
 
-// C(q, qd): Coriolis + centripetal + gravity, so that H qdd = tau - C.
-void bias_forces_C(const PlantParams& p, const Kinematics& k, const VecQ& qd, VecQ& C);
-
-// Both at once, sharing each body's Jacobian (the plant's inner loop).
+// H and C(q, qd) (Coriolis + centripetal + gravity, so that H qdd = tau - C) at once,
+// sharing each body's Jacobian: the plant's inner loop.
 void mass_matrix_and_bias(const PlantParams& p, const Kinematics& k, const VecQ& qd, MatH& H, VecQ& C);
 
 // tau += J_P^T F for a force F (world) at world point P fixed to body b.
