@@ -16,8 +16,11 @@ scripts/ensure-deps.sh
 
 echo "=== 1. building the firmware (preset stm32f405)"
 cmake --preset stm32f405 >/dev/null
-cmake --build --preset stm32f405 -j "$jobs" --target runbot-firmware | grep -A2 "size report" || true
+cmake --build --preset stm32f405 -j "$jobs" --target runbot-firmware >/dev/null
 elf=build/stm32f405/firmware/app/runbot-firmware.elf
+# The build prints this only when it relinks; show it every time.
+echo "size report: runbot-firmware.elf (flash = text + data, RAM = data + bss)"
+arm-none-eabi-size -B "$elf"
 echo "=== booting $elf in QEMU for ${qemu_s} s (its USART1 below)"
 rc=0
 scripts/qemu-run.sh --timeout "$qemu_s" "$elf" 2>/dev/null | tr -d '\r' | LC_ALL=C tr -c '[:print:]\n' '.' || rc=$?
